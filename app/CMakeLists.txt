@@ -1,0 +1,13 @@
+add_executable(twh
+  cli/main.cpp
+  cli/CommandLine.cpp
+  cli/BvhInput.cpp
+  cli/BenchCommand.cpp
+  cli/BenchBvhCommand.cpp
+  cli/DemoCommand.cpp
+  cli/InfoCommand.cpp
+  cli/PoseCommand.cpp
+  cli/ScanCommand.cpp
+  # features (issue 3) adds cli/FeaturesCommand.cpp and cli/BenchFeaturesCommand.cpp
+)
+target_link_libraries(twh PRIVATE twh_motion twh_audio twh_takes nlohmann_json::nlohmann_json assimp::assimp)

@@ -1,0 +1,19 @@
+#include <iostream>
+
+#include "app/cli/Commands.h"
+
+namespace twh::cli {
+
+int runBench(const std::vector<std::string>& args) {
+  const std::string what = args.empty() ? "" : args.front();
+  const std::vector<std::string> rest(args.begin() + (args.empty() ? 0 : 1), args.end());
+  if (what == "bvh") return runBenchBvh(rest);
+  if (what == "features") return runBenchFeatures(rest);
+  std::cout << "usage: twh bench bvh|features [FILE]\n\n"
+               "  bvh [FILE]       parse a BVH (default: a generated 10-minute TWH take) with our\n"
+               "                   reader and with Assimp; prints MB/s and the ratio\n"
+               "  features [FILE]  GeMAPS extraction speed against real time and the FFT bound\n";
+  return what.empty() || what == "--help" ? (what.empty() ? 2 : 0) : 2;
+}
+
+} // namespace twh::cli

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace twh::cli {
+
+/// One `twh` subcommand: its name, a one-line summary for `twh --help`, and its entry
+/// point, which takes the arguments after the name and returns the exit status (0 ok,
+/// 2 bad input or usage).
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+int runInfo(const std::vector<std::string>& args);
+int runPose(const std::vector<std::string>& args);
+int runScan(const std::vector<std::string>& args);
+int runDemo(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
+int runFeatures(const std::vector<std::string>& args);
+
+/// `twh bench` subcommands.
+int runBenchBvh(const std::vector<std::string>& args);
+int runBenchFeatures(const std::vector<std::string>& args);
+
+} // namespace twh::cli

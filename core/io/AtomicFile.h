@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string_view>
+
+#include "core/Error.h"
+
+namespace twh {
+
+/// Writes a file so that readers see either the old content or the complete new one:
+/// data goes to a temporary file beside the target, which commit() flushes, syncs and
+/// renames over it. Destroying an uncommitted AtomicFile removes the temporary file, so
+/// a failed or cancelled write leaves nothing half-written.
+class AtomicFile {
+public:
+  static Result<AtomicFile> create(const std::filesystem::path& path);
+
+  AtomicFile(AtomicFile&& other) noexcept;
+  AtomicFile& operator=(AtomicFile&&) = delete;
+  ~AtomicFile();
+
+  /// Appends bytes; a write error is remembered and reported by commit().
+  void write(std::string_view bytes);
+  /// The underlying stream, for libraries that want a FILE* (owned by this object).
+  std::FILE* stream() { return file_; }
+  const std::filesystem::path& temporaryPath() const { return temporary_; }
+
+  Result<Done> commit();
+
+private:
+  AtomicFile(std::filesystem::path target, std::filesystem::path temporary, std::FILE* file);
+
+  std::filesystem::path target_;
+  std::filesystem::path temporary_;
+  std::FILE* file_ = nullptr;
+  bool failed_ = false;
+};
+
+} // namespace twh

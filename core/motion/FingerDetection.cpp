@@ -1,0 +1,58 @@
+#include "core/motion/FingerDetection.h"
+
+#include <algorithm>
+
+namespace twh {
+
+std::array<std::string, TwhFingerJoints::kPerHand> TwhFingerJoints::names(char side) {
+  static constexpr const char* kFingers[] = {"thumb0", "thumb1", "thumb2", "thumb3", "index1", "index2",
+                                             "index3", "middle1", "middle2", "middle3", "ring1", "ring2",
+                                             "ring3", "pinky1", "pinky2", "pinky3"};
+  std::array<std::string, kPerHand> out;
+  for (std::size_t i = 0; i < kPerHand; ++i) out[i] = std::string("b_") + side + "_" + kFingers[i];
+  return out;
+}
+
+bool TwhFingerJoints::complete() const {
+  auto found = [](int j) { return j >= 0; };
+  return std::all_of(left.begin(), left.end(), found) && std::all_of(right.begin(), right.end(), found);
+}
+
+TwhFingerJoints findTwhFingerJoints(const Skeleton& skeleton) {
+  TwhFingerJoints joints;
+  const auto left = TwhFingerJoints::names('l');
+  const auto right = TwhFingerJoints::names('r');
+  for (std::size_t i = 0; i < TwhFingerJoints::kPerHand; ++i) {
+    joints.left[i] = skeleton.find(left[i]);
+    joints.right[i] = skeleton.find(right[i]);
+  }
+  return joints;
+}
+
+FingerStatus detectFingers(const Motion& motion) {
+  FingerStatus status;
+  const TwhFingerJoints joints = findTwhFingerJoints(motion.skeleton);
+  status.present = joints.complete();
+  if (!status.present || motion.frameCount == 0) return status;
+  std::vector<std::int32_t> columns;
+  for (const auto& hand : {joints.left, joints.right})
+    for (int j : hand) {
+      const JointSampling& s = motion.skeleton.sampling[std::size_t(j)];
+      for (std::uint8_t r = 0; r < s.rotationCount; ++r) columns.push_back(s.rotationIndex[r]);
+    }
+  std::vector<double> low(columns.size()), high(columns.size());
+  const auto first = motion.frame(0);
+  for (std::size_t c = 0; c < columns.size(); ++c) low[c] = high[c] = first[std::size_t(columns[c])];
+  for (std::size_t f = 1; f < motion.frameCount; ++f) {
+    const auto row = motion.frame(f);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const double v = row[std::size_t(columns[c])];
+      low[c] = std::min(low[c], v);
+      high[c] = std::max(high[c], v);
+    }
+  }
+  for (std::size_t c = 0; c < columns.size(); ++c) status.rangeDegrees = std::max(status.rangeDegrees, high[c] - low[c]);
+  return status;
+}
+
+} // namespace twh
