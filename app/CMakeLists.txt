@@ -8,6 +8,7 @@ add_executable(twh
   cli/InfoCommand.cpp
   cli/PoseCommand.cpp
   cli/ScanCommand.cpp
-  # features (issue 3) adds cli/FeaturesCommand.cpp and cli/BenchFeaturesCommand.cpp
+  cli/FeaturesCommand.cpp
+  cli/BenchFeaturesCommand.cpp
 )
-target_link_libraries(twh PRIVATE twh_motion twh_audio twh_takes nlohmann_json::nlohmann_json assimp::assimp)
+target_link_libraries(twh PRIVATE twh_motion twh_audio twh_features twh_takes nlohmann_json::nlohmann_json assimp::assimp)

@@ -61,14 +61,42 @@ std::string quoted(std::string_view token) {
   return "'" + shown + (i < token.size() ? "...'" : "'");
 }
 
-/// Parses one number at p (an optional '+' allowed); returns the end or nullptr.
+/// Clinger's fast path for plain decimals ("-12.345678"): with at most 15 digits and 22
+/// decimals the mantissa and the power of ten are exact doubles, so one IEEE division is
+/// correctly rounded and gives the same double as from_chars, at a fraction of the cost.
+/// Returns nullptr for anything else (exponents, nan, more digits), which takes the slow path.
+const char* parsePlainDecimal(const char* p, const char* end, double& value) {
+  static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const bool negative = p < end && *p == '-';
+  if (p < end && (*p == '-' || *p == '+')) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0, decimals = 0;
+  for (; p < end && unsigned(*p - '0') < 10; ++p, ++digits) mantissa = mantissa * 10 + unsigned(*p - '0');
+  if (p < end && *p == '.')
+    for (++p; p < end && unsigned(*p - '0') < 10; ++p, ++digits, ++decimals)
+      mantissa = mantissa * 10 + unsigned(*p - '0');
+  if (digits == 0 || digits > 15 || decimals > 22) return nullptr;
+  if (p < end && (*p == 'e' || *p == 'E')) return nullptr;
+  value = double(mantissa) / kPowersOfTen[decimals];
+  if (negative) value = -value;
+  return p;
+}
+
+/// Parses one number at p (an optional '+' allowed) that must end at white space or the
+/// line's end; returns the end or nullptr.
 const char* parseNumber(const char* p, const char* end, double& value) {
-  if (p < end && *p == '+') ++p;
-  auto [ptr, ec] = std::from_chars(p, end, value);
-  if (ec == std::errc::result_out_of_range) value = HUGE_VAL;  // refused as not finite
-  else if (ec != std::errc()) return nullptr;
-  if (ptr < end && !isBlank(*ptr) && *ptr != '\n') return nullptr;
-  return ptr;
+  const char* stop = parsePlainDecimal(p, end, value);
+  if (!stop) {
+    if (p < end && *p == '+') ++p;
+    auto [ptr, ec] = std::from_chars(p, end, value);
+    if (ec == std::errc::result_out_of_range) value = HUGE_VAL;  // refused as not finite
+    else if (ec != std::errc()) return nullptr;
+    stop = ptr;
+  }
+  if (stop < end && !isBlank(*stop) && *stop != '\n') return nullptr;
+  return stop;
 }
 
 /// Token-level reader of the HIERARCHY section with line tracking.
@@ -559,10 +587,10 @@ Result<BvhFile> readBvh(const std::filesystem::path& path, const BvhReadOptions&
     ::close(fd);
     return Error{name, 0, "the file is " + std::to_string(size >> 20) + " MB; at most 16 GB are read"};
   }
-  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  // MAP_POPULATE maps the whole file at once instead of one page fault per 4 KB.
+  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   ::close(fd);
   if (mapped == MAP_FAILED) return Error{name, 0, std::string("cannot map the file: ") + std::strerror(errno)};
-  ::madvise(mapped, size, MADV_WILLNEED);
   auto result = parseBvh({static_cast<const char*>(mapped), std::size_t(size)}, name, options);
   ::munmap(mapped, size);
   return result;

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "core/HugePageAllocator.h"
 #include "core/motion/Skeleton.h"
 
 namespace twh {
@@ -16,7 +17,7 @@ struct Motion {
   Skeleton skeleton;
   double frameTime = 1.0 / 90.0;  ///< seconds per frame, > 0
   std::size_t frameCount = 0;
-  std::vector<double> values;
+  std::vector<double, HugePageAllocator<double>> values;
 
   /// The frame rate that all time arithmetic uses. Files print Frame Time with 6 or 7
   /// digits (0.0111111 is 90.00009 fps), so a rate within 0.01 fps of a whole number is

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <charconv>
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -76,7 +79,7 @@ TEST_CASE("an error in a later chunk names its own line when parsing in parallel
   // Damage row 2500 (0-based): line = headerLine + 1 + 2500.
   std::size_t pos = header;
   for (int i = 0; i < 2501; ++i) pos = text.find('\n', pos) + 1;
-  text.replace(pos, 1, "x");
+  text[pos] = 'x';
   auto file = parseBvh(text, "a.bvh", {4});
   REQUIRE_FALSE(file.ok());
   CHECK(file.error().line == headerLine + 2501);
@@ -152,4 +155,24 @@ TEST_CASE("the hierarchy alone parses for the demo generator") {
   auto skeleton = parseBvhHierarchy(readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh"), "twh");
   REQUIRE(skeleton.ok());
   CHECK(skeleton->jointCount() == 83);
+}
+
+TEST_CASE("numbers parse to the same doubles as std::from_chars, fast path or not") {
+  const std::vector<std::string> samples = {
+      "0", "-0.000000", "91.500000", "-179.999999", "0.0111111", "123456789.012345", "1234567890123456.5",
+      "1e-3", "-2.5E+2", "+7.25", "3.", ".5", "0.1", "0.30000000000000004", "9007199254740993", "-1.7976931348623157e308",
+      "4.9406564584124654e-324", "0.000000000000000000001"};
+  std::string text = "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Xposition\n}\nMOTION\nFrames: " +
+                     std::to_string(samples.size()) + "\nFrame Time: 0.1\n";
+  for (const std::string& s : samples) text += s + "\n";
+  auto file = parseBvh(text, "numbers.bvh");
+  REQUIRE(file.ok());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const char* begin = samples[i].data() + (samples[i][0] == '+' ? 1 : 0);
+    double expected = 0;
+    std::from_chars(begin, samples[i].data() + samples[i].size(), expected);
+    INFO(samples[i]);
+    CHECK(file->motion.values[i] == expected);
+    CHECK(std::signbit(file->motion.values[i]) == std::signbit(expected));
+  }
 }

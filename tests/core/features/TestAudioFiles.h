@@ -1,0 +1,48 @@
+#pragma once
+
+#include "core/features/FeatureTrack.h"
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace twh::test {
+
+/// A fresh directory under the system temp dir, removed with everything in it on
+/// destruction.
+class TempDir {
+public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+  std::filesystem::path path_;
+};
+
+/// Writes interleaved float samples (channels per frame) with libsndfile as a WAV of the
+/// given subformat (SF_FORMAT_PCM_16, SF_FORMAT_PCM_24, SF_FORMAT_FLOAT, ...). Integer
+/// formats receive the samples as ints already in that format's scale.
+void writeWavFloat(const std::filesystem::path& file, int sampleRate, int channels, int subformat,
+                   std::span<const float> interleaved);
+void writeWavInt(const std::filesystem::path& file, int sampleRate, int channels, int subformat,
+                 std::span<const int> interleaved);
+
+/// The raw 16-bit samples of a mono WAV file.
+std::vector<short> readWavShorts(const std::filesystem::path& file);
+
+/// openSMILE's *.loud_alpha.csv: frameTime and the four columns (header checked).
+struct ReferenceTrack {
+  std::vector<double> frameTime;
+  FeatureTrack values;
+};
+ReferenceTrack readReferenceCsv(const std::filesystem::path& file);
+
+/// The reference WAVs copied from shared/reference/gemaps.
+std::filesystem::path gemapsDataDir();
+
+} // namespace twh::test
