@@ -264,7 +264,9 @@ private:
   }
 
   bool endSite(std::int32_t parent) {
-    restOfLine();  // "Site", in any case
+    const std::string_view keyword = token();
+    if (!ok_) return false;
+    if (!equalsIgnoringCase(keyword, "Site")) return fail("expected 'Site' after 'End', found " + quoted(keyword)), false;
     if (!expectOpenBrace(false)) return false;
     EndSite site;
     site.parent = parent;

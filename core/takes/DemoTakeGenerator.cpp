@@ -406,7 +406,7 @@ DemoTake generateDemoTake(const DemoTakeOptions& options) {
 }
 
 Motion generateDemoMotion(const DemoTakeOptions& options) {
-  return std::move(generateDemoTake(options).motion);
+  return generateDemoTake(options).motion;
 }
 
 Audio generateDemoVoice(const DemoTakeOptions& options) {

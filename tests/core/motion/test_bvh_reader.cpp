@@ -113,15 +113,17 @@ TEST_CASE("rows past Frames: are ignored with a warning, as other tools do") {
   CHECK(file->motion.skeleton.channels[0].types[5] == ChannelType::Xrotation);
 }
 
-TEST_CASE("a brace on the joint's own line and blank lines between rows are accepted") {
+TEST_CASE("a brace on the joint's own line, one-line End Sites and blank rows are accepted") {
   const std::string text =
-      "HIERARCHY\nROOT a {\n OFFSET 1 2 3\n CHANNELS 3 Xrotation Yrotation Zrotation\n}\n"
+      "HIERARCHY\nROOT a {\n OFFSET 1 2 3\n CHANNELS 3 Xrotation Yrotation Zrotation\n End Site { OFFSET 0 0 5 }\n}\n"
       "MOTION\n\nFrames:   2\nFrame Time:0.5\n1 2 3\n\n  4 5 6  \n\n";
   auto file = parseBvh(text, "brace.bvh");
   REQUIRE(file.ok());
   CHECK(file->motion.frameCount == 2);
   CHECK(file->motion.frameTime == 0.5);
   CHECK(file->motion.frame(1)[2] == 6.0);
+  REQUIRE(file->motion.skeleton.endSites.size() == 1);
+  CHECK(file->motion.skeleton.endSites[0].offset.z == 5.0);
 }
 
 TEST_CASE("every file of the malformed corpus is refused with its expected message") {

@@ -168,11 +168,10 @@ TEST_CASE("a written demo take has the TWH shape") {
     CHECK(motion.fps() == Approx(90.0).epsilon(1e-6));
     CHECK(std::all_of(motion.values.begin(), motion.values.end(),
                       [](double v) { return std::isfinite(v); }));
-    // Six decimals, like the real files.
+    // Six decimals, like the real files: the first value of the first row.
     const std::string text = fileBytes(paths->bvh);
-    const std::string firstRow = text.substr(text.find("Frame Time:"));
-    const std::string value = firstRow.substr(
-        firstRow.find('\n') + 1, firstRow.find(' ', firstRow.find('\n')) - firstRow.find('\n') - 1);
+    const std::size_t row = text.find('\n', text.find("Frame Time:")) + 1;
+    const std::string value = text.substr(row, text.find(' ', row) - row);
     CHECK(value.size() - value.find('.') - 1 == 6);
 
     auto audio = readAudio(paths->wav);
