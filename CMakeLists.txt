@@ -15,6 +15,11 @@ add_compile_options(-Wall -Wextra)
 add_link_options(-fuse-ld=lld)
 
 option(TWH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TWH_FUZZ "Build the libFuzzer harnesses (clang; implies TWH_SANITIZE)" OFF)
+if(TWH_FUZZ)
+  set(TWH_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(TWH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -26,9 +31,16 @@ find_package(glm REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 find_package(assimp 5 REQUIRED CONFIG)
+find_package(Qt6 6.4 REQUIRED COMPONENTS
+  Core Gui OpenGL Widgets OpenGLWidgets Multimedia Concurrent Test)
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
+
+if(TWH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)
