@@ -44,7 +44,7 @@ int runBenchBvh(const std::vector<std::string>& args) {
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   if (cmd.positional().size() > 1) return failUsage("bench bvh takes at most one FILE");
   std::string error;
-  const int repeats = int(cmd.number("repeats", 1, 100, error).value_or(3));
+  const int repeats = int(cmd.wholeNumber("repeats", 1, 100, error).value_or(3));
   if (!error.empty()) return failUsage(error);
 
   fs::path path;

@@ -6,6 +6,15 @@
 
 namespace twh::cli {
 
+namespace {
+
+std::string shortest(double value) {
+  char buffer[32];
+  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr};
+}
+
+} // namespace
+
 CommandLine::CommandLine(std::string usage, std::string description, std::vector<OptionSpec> options)
     : usage_(std::move(usage)), description_(std::move(description)), options_(std::move(options)) {}
 
@@ -70,7 +79,22 @@ std::optional<double> CommandLine::number(const std::string& name, double min, d
   const char* end = text->data() + text->size();
   auto [ptr, ec] = std::from_chars(text->data(), end, parsed);
   if (ec != std::errc() || ptr != end || !std::isfinite(parsed) || parsed < min || parsed > max) {
-    error = "--" + name + " expects a number from " + std::to_string(min) + " to " +
+    error = "--" + name + " expects a number from " + shortest(min) + " to " + shortest(max) + ", got '" +
+            *text + "'";
+    return std::nullopt;
+  }
+  return parsed;
+}
+
+std::optional<std::uint64_t> CommandLine::wholeNumber(const std::string& name, std::uint64_t min,
+                                                      std::uint64_t max, std::string& error) const {
+  const auto text = value(name);
+  if (!text) return std::nullopt;
+  std::uint64_t parsed = 0;
+  const char* end = text->data() + text->size();
+  auto [ptr, ec] = std::from_chars(text->data(), end, parsed);
+  if (ec != std::errc() || ptr != end || parsed < min || parsed > max) {
+    error = "--" + name + " expects a whole number from " + std::to_string(min) + " to " +
             std::to_string(max) + ", got '" + *text + "'";
     return std::nullopt;
   }

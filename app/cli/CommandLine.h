@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -35,6 +36,9 @@ public:
   /// Parses an option's value as a number within [min, max]; nullopt plus a message in
   /// `error` when it is not one.
   std::optional<double> number(const std::string& name, double min, double max, std::string& error) const;
+  /// The same for whole numbers (frame indices, counts, seeds).
+  std::optional<std::uint64_t> wholeNumber(const std::string& name, std::uint64_t min, std::uint64_t max,
+                                           std::string& error) const;
 
 private:
   const OptionSpec* find(const std::string& name) const;

@@ -2,7 +2,6 @@
 #include "app/cli/Commands.h"
 #include "core/takes/DemoTakeGenerator.h"
 
-#include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -11,20 +10,6 @@
 #include <system_error>
 
 namespace twh::cli {
-
-namespace {
-
-/// A whole number from `text` within [min, max], or nullopt.
-std::optional<std::uint64_t> wholeNumber(const std::string& text, std::uint64_t min,
-                                         std::uint64_t max) {
-  std::uint64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end || value < min || value > max) return std::nullopt;
-  return value;
-}
-
-} // namespace
 
 int runDemo(const std::vector<std::string>& args) {
   CommandLine cmd(
@@ -53,19 +38,10 @@ int runDemo(const std::vector<std::string>& args) {
     if (!seconds) return failUsage(error);
     options.seconds = *seconds;
   }
-  std::uint64_t takes = 1;
-  if (auto text = cmd.value("takes")) {
-    const auto parsed = wholeNumber(*text, 1, 1000);
-    if (!parsed)
-      return failUsage("--takes expects a whole number from 1 to 1000, got '" + *text + "'");
-    takes = *parsed;
-  }
-  if (auto text = cmd.value("seed")) {
-    const auto parsed = wholeNumber(*text, 0, UINT64_MAX);
-    if (!parsed)
-      return failUsage("--seed expects a whole number from 0 to 2^64-1, got '" + *text + "'");
-    options.seed = *parsed;
-  }
+  const std::uint64_t takes = cmd.wholeNumber("takes", 1, 1000, error).value_or(1);
+  if (!error.empty()) return failUsage(error);
+  options.seed = cmd.wholeNumber("seed", 0, UINT64_MAX, error).value_or(options.seed);
+  if (!error.empty()) return failUsage(error);
   if (auto text = cmd.value("rate")) {
     if (*text != "16000" && *text != "48000")
       return failUsage("--rate expects 16000 or 48000, got '" + *text + "'");

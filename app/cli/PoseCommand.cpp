@@ -22,10 +22,8 @@ int runPose(const std::vector<std::string>& args) {
   if (!file) return 2;
   const Motion& motion = file->motion;
   std::string error;
-  const auto frame = cmd.number("frame", 0, double(motion.frameCount - 1), error);
-  if (!frame || *frame != double(std::size_t(*frame)))
-    return failUsage(error.empty() ? "--frame expects a whole number" : error + " (the file has " +
-                                                                          std::to_string(motion.frameCount) + " frames)");
+  const auto frame = cmd.wholeNumber("frame", 0, motion.frameCount - 1, error);
+  if (!frame) return failUsage(error + " (the file has " + std::to_string(motion.frameCount) + " frames)");
   const std::vector<Transform> worlds = worldPose(motion, std::size_t(*frame));
   if (cmd.has("json")) {
     nlohmann::ordered_json joints = nlohmann::ordered_json::object();
