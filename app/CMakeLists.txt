@@ -10,5 +10,12 @@ add_executable(twh
   cli/ScanCommand.cpp
   cli/FeaturesCommand.cpp
   cli/BenchFeaturesCommand.cpp
+  cli/MlForward.cpp
+  cli/AnnotationsCommand.cpp
+  cli/GuiSession.cpp
+  cli/RenderCommand.cpp
 )
-target_link_libraries(twh PRIVATE twh_motion twh_audio twh_features twh_takes nlohmann_json::nlohmann_json assimp::assimp)
+target_link_libraries(twh PRIVATE twh_motion twh_audio twh_features twh_takes twh_annotations twh_render nlohmann_json::nlohmann_json assimp::assimp)
+
+add_subdirectory(studio)
+add_subdirectory(ml)

@@ -9,10 +9,16 @@ int runBench(const std::vector<std::string>& args) {
   const std::vector<std::string> rest(args.begin() + (args.empty() ? 0 : 1), args.end());
   if (what == "bvh") return runBenchBvh(rest);
   if (what == "features") return runBenchFeatures(rest);
-  std::cout << "usage: twh bench bvh|features [FILE]\n\n"
+  if (what == "synth") {
+    std::vector<std::string> forwarded{"bench"};
+    forwarded.insert(forwarded.end(), args.begin(), args.end());
+    return forwardToMl(forwarded);
+  }
+  std::cout << "usage: twh bench bvh|features|synth [FILE]\n\n"
                "  bvh [FILE]       parse a BVH (default: a generated 10-minute TWH take) with our\n"
                "                   reader and with Assimp; prints MB/s and the ratio\n"
-               "  features [FILE]  GeMAPS extraction speed against real time and the FFT bound\n";
+               "  features [FILE]  GeMAPS extraction speed against real time and the FFT bound\n"
+               "  synth            finger-model inference and training speed (runs twh-ml)\n";
   return what.empty() || what == "--help" ? (what.empty() ? 2 : 0) : 2;
 }
 

@@ -20,6 +20,17 @@ int runScan(const std::vector<std::string>& args);
 int runDemo(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
 int runFeatures(const std::vector<std::string>& args);
+int runAnnotations(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
+
+/// train, model and synth run in the sibling binary twh-ml (libtorch-linked): these
+/// forward to it (MlForward.cpp), as does forwardToMl for `twh bench synth`.
+int runTrainForward(const std::vector<std::string>& args);
+int runModelForward(const std::vector<std::string>& args);
+int runSynthForward(const std::vector<std::string>& args);
+/// Replaces the process by <dir of this executable>/twh-ml with `args`; returns 2 with a
+/// message only when that fails.
+int forwardToMl(const std::vector<std::string>& args);
 
 /// `twh bench` subcommands.
 int runBenchBvh(const std::vector<std::string>& args);

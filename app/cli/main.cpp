@@ -11,7 +11,12 @@ constexpr std::array kCommands = {
     twh::cli::Command{"pose", "world position of every joint at one frame", twh::cli::runPose},
     twh::cli::Command{"scan", "pair the BVH and WAV files of the takes in a folder", twh::cli::runScan},
     twh::cli::Command{"features", "GeMAPS loudness and alpha ratio of an audio file as CSV", twh::cli::runFeatures},
+    twh::cli::Command{"annotations", "convert annotation tiers (json, ELAN, Praat, csv); stats", twh::cli::runAnnotations},
+    twh::cli::Command{"render", "draw one frame of a take to a PNG (OpenGL, offscreen)", twh::cli::runRender},
     twh::cli::Command{"demo", "write synthetic TWH-shaped demo takes", twh::cli::runDemo},
+    twh::cli::Command{"train", "train a finger-synthesis model (runs twh-ml)", twh::cli::runTrainForward},
+    twh::cli::Command{"model", "describe a model file or preset (runs twh-ml)", twh::cli::runModelForward},
+    twh::cli::Command{"synth", "synthesize a take's fingers with a model (runs twh-ml)", twh::cli::runSynthForward},
     twh::cli::Command{"bench", "measure parsing and processing speed", twh::cli::runBench},
 };
 
@@ -19,7 +24,7 @@ void printHelp() {
   std::cout << "usage: twh COMMAND [ARGS]\n\nTWH Studio command-line tools.\n\ncommands:\n";
   for (const auto& command : kCommands) {
     std::string name = command.name;
-    name.resize(10, ' ');
+    name.resize(13, ' ');
     std::cout << "  " << name << command.summary << "\n";
   }
   std::cout << "\n'twh COMMAND --help' describes a command.\n";

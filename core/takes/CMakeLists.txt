@@ -6,6 +6,8 @@ add_library(twh_takes STATIC
   DemoTakeGenerator.cpp
   SpeechSynthesizer.cpp
   TakeScanner.cpp
+  GeneaMetadata.cpp
+  Transcript.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/TwhHierarchy.cpp
 )
 target_include_directories(twh_takes PUBLIC ${PROJECT_SOURCE_DIR})

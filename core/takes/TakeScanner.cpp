@@ -1,5 +1,7 @@
 #include "core/takes/TakeScanner.h"
 
+#include "core/takes/GeneaMetadata.h"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -14,7 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uintmax_t kMaxMetadataBytes = 4u << 20;
 constexpr std::size_t kMaxIdDigits = 9;
 constexpr std::array kLayoutFolders = {"bvh", "wav", "tsv", "main-agent", "interloctr"};
 
@@ -245,111 +246,6 @@ std::size_t sharedLeadingFolders(std::string_view a, std::string_view b) {
   return shared + (folderEndsInA && folderEndsInB ? 1 : 0);
 }
 
-// Finger flags per take from a GENEA metadata.csv, keyed by the lower-case prefix.
-struct MetadataRow {
-  FingerCapture mainAgent = FingerCapture::Unknown;
-  FingerCapture interlocutor = FingerCapture::Unknown;
-};
-using Metadata = std::unordered_map<std::string, MetadataRow>;
-
-std::optional<FingerCapture> fingersValue(std::string_view cell) {
-  if (cell == "fingers_incl" || cell == "finger_incl" || cell == "hasfingers")
-    return FingerCapture::Included;
-  if (cell == "fingers_excl" || cell == "finger_excl" || cell == "nofingers")
-    return FingerCapture::Excluded;
-  return std::nullopt;
-}
-
-bool isCellPadding(char c) {
-  return c == ' ' || c == '"' || c == '\'' || c == '\r';
-}
-
-// Cells of one CSV line, trimmed of spaces and quotes, in lower case.
-std::vector<std::string> splitCells(std::string_view line, char delimiter) {
-  std::vector<std::string> cells;
-  for (std::size_t start = 0;;) {
-    const std::size_t end = line.find(delimiter, start);
-    std::string_view cell = line.substr(start, end == std::string_view::npos ? end : end - start);
-    while (!cell.empty() && isCellPadding(cell.front()))
-      cell.remove_prefix(1);
-    while (!cell.empty() && isCellPadding(cell.back()))
-      cell.remove_suffix(1);
-    cells.push_back(lower(cell));
-    if (end == std::string_view::npos) return cells;
-    start = end + 1;
-  }
-}
-
-// Reads metadata.csv with or without a header, comma, semicolon or tab separated. A header
-// names the side of each fingers column ("main..." / "interloc...") and may name the
-// prefix column ("prefix", "name", "take"); without one the prefix is the first column and
-// the first and second fingers values are the main agent's and the interlocutor's.
-Result<Metadata> readMetadata(const fs::path& path) {
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return Error{path.string(), 0, "cannot read metadata: " + ec.message()};
-  if (size > kMaxMetadataBytes)
-    return Error{path.string(), 0,
-                 "metadata is " + std::to_string(size) + " bytes; at most " +
-                     std::to_string(kMaxMetadataBytes) + " are read"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string(), 0, "cannot open metadata"};
-
-  enum class Side { Unnamed, MainAgent, Interlocutor };
-  std::vector<Side> sides;
-  std::optional<std::size_t> namedKeyColumn;
-  char delimiter = 0;
-  Metadata metadata;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (delimiter == 0) {
-      delimiter = ',';
-      for (char candidate : {';', '\t'})
-        if (std::count(line.begin(), line.end(), candidate) >
-            std::count(line.begin(), line.end(), delimiter))
-          delimiter = candidate;
-    }
-    const std::vector<std::string> cells = splitCells(line, delimiter);
-    const bool hasValue = std::any_of(cells.begin(), cells.end(),
-                                      [](const std::string& c) { return fingersValue(c); });
-    if (!hasValue) {
-      if (metadata.empty() && sides.empty()) {
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-          const std::string& header = cells[c];
-          sides.push_back(header.find("interloc") != std::string::npos ? Side::Interlocutor
-                          : header.find("main") != std::string::npos   ? Side::MainAgent
-                                                                       : Side::Unnamed);
-          if (!namedKeyColumn && (header.find("prefix") != std::string::npos ||
-                                  header.find("name") != std::string::npos ||
-                                  header.find("take") != std::string::npos))
-            namedKeyColumn = c;
-        }
-      }
-      continue;
-    }
-    const std::size_t keyColumn = namedKeyColumn.value_or(0);
-    if (keyColumn >= cells.size() || cells[keyColumn].empty()) continue;
-    MetadataRow row;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      const auto value = fingersValue(cells[c]);
-      if (!value) continue;
-      const Side side = c < sides.size() ? sides[c] : Side::Unnamed;
-      if (side == Side::MainAgent)
-        row.mainAgent = *value;
-      else if (side == Side::Interlocutor)
-        row.interlocutor = *value;
-      else if (row.mainAgent == FingerCapture::Unknown)
-        row.mainAgent = *value;
-      else if (row.interlocutor == FingerCapture::Unknown)
-        row.interlocutor = *value;
-    }
-    metadata[cells[keyColumn]] = row;
-  }
-  if (in.bad()) return Error{path.string(), 0, "cannot read metadata"};
-  return metadata;
-}
-
 // A participant while pairing: where its take is and what may claim its audio.
 struct Draft {
   std::size_t take = 0;
@@ -512,16 +408,16 @@ private:
   }
 
   void applyMetadata(std::vector<std::string>& warnings) {
-    std::map<fs::path, Metadata> loaded;
+    std::map<fs::path, GeneaMetadata> loaded;
     for (Draft& draft : drafts_) {
       if (draft.scheme != TakeScheme::Genea2023 && draft.scheme != TakeScheme::Genea2022) continue;
       const auto file = metadataFiles_.find(draft.anchor);
       if (file == metadataFiles_.end()) continue;
       auto table = loaded.find(draft.anchor);
       if (table == loaded.end()) {
-        Result<Metadata> read = readMetadata(file->second);
+        Result<GeneaMetadata> read = readGeneaMetadata(file->second);
         if (!read) warnings.push_back(read.error().text());
-        table = loaded.emplace(draft.anchor, read ? std::move(read.value()) : Metadata{}).first;
+        table = loaded.emplace(draft.anchor, read ? std::move(read.value()) : GeneaMetadata{}).first;
       }
       const auto row = table->second.find(lower(takes_[draft.take].name));
       if (row == table->second.end()) continue;

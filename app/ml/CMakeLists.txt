@@ -1,0 +1,13 @@
+# twh-ml: the libtorch-linked commands (train, model, synth, bench synth), a sibling of twh
+# so that twh itself starts without loading libtorch.
+add_executable(twh-ml
+  main.cpp
+  BenchSynthCommand.cpp
+  ModelCommand.cpp
+  SynthCommand.cpp
+  Threads.cpp
+  TrainCommand.cpp
+  ../cli/CommandLine.cpp
+  ../cli/BvhInput.cpp
+)
+target_link_libraries(twh-ml PRIVATE twh_models twh_synthesis twh_takes twh_features nlohmann_json::nlohmann_json)

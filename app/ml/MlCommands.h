@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+// The subcommands of twh-ml, the libtorch-linked sibling of twh (twh forwards train,
+// model, synth and bench synth to it, so that plain twh never pays libtorch's start-up).
+// Each takes the arguments after its name and returns the exit status (0 ok, 2 bad input).
+
+namespace twh::cli {
+
+int runTrain(const std::vector<std::string>& args);
+int runModel(const std::vector<std::string>& args);
+int runSynth(const std::vector<std::string>& args);
+int runBenchSynth(const std::vector<std::string>& args);
+
+/// Sets libtorch and OpenBLAS threads to `requested`, or when it is 0 to 2 (or the core
+/// count if smaller); returns the count used.
+int configureThreads(int requested);
+
+} // namespace twh::cli

@@ -1,0 +1,54 @@
+#include "app/cli/Commands.h"
+#include "app/ml/MlCommands.h"
+
+#include <array>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+constexpr std::array kCommands = {
+    twh::cli::Command{"train",
+                      "train a finger-synthesis model (tcn, lstm, vrnn) on a folder of takes",
+                      twh::cli::runTrain},
+    twh::cli::Command{"model", "architecture, sizes and parameter count of a model file or preset",
+                      twh::cli::runModel},
+    twh::cli::Command{"synth", "synthesize the fingers of a take with a trained model",
+                      twh::cli::runSynth},
+    twh::cli::Command{"bench", "bench synth: inference and training speed of the models", nullptr},
+};
+
+void printHelp() {
+  std::cout << "usage: twh-ml COMMAND [ARGS]   (also reached as twh COMMAND)\n\ncommands:\n";
+  for (const auto& command : kCommands) {
+    std::string name = command.name;
+    name.resize(10, ' ');
+    std::cout << "  " << name << command.summary << "\n";
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  // OpenMP reads OMP_WAIT_POLICY when the library loads, so it must be in the environment
+  // before the process starts: idle OpenMP threads would otherwise spin against OpenBLAS's.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);
+  }
+  if (argc < 2) return printHelp(), 2;
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) return printHelp(), 0;
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (!std::strcmp(argv[1], "bench")) {
+    if (!args.empty() && args[0] == "synth")
+      return twh::cli::runBenchSynth({args.begin() + 1, args.end()});
+    std::cerr << "twh: usage: twh bench synth [--help]\n";
+    return 2;
+  }
+  for (const auto& command : kCommands)
+    if (!std::strcmp(argv[1], command.name)) return command.run(args);
+  std::cerr << "twh-ml: unknown command '" << argv[1] << "' (see twh-ml --help)\n";
+  return 2;
+}

@@ -1,0 +1,98 @@
+#pragma once
+
+#include "app/studio/TimelineScale.h"
+#include "app/studio/TimelineTrack.h"
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+class QScrollBar;
+
+namespace twh::studio {
+
+/// The timeline: a time ruler, a header column naming each track with its unit and value
+/// scale, the tracks, the selected range and the playhead, with a horizontal scroll bar.
+/// Click seeks, dragging selects a range, Ctrl+wheel zooms about the cursor, the wheel
+/// scrolls; the view follows the playhead a page at a time while it plays.
+class TimelineView : public QWidget {
+  Q_OBJECT
+
+public:
+  static constexpr int kHeaderWidth = 132;
+  static constexpr int kRulerHeight = 24;
+
+  explicit TimelineView(QWidget* parent = nullptr);
+  ~TimelineView() override;
+
+  /// The take's length; clears the selection and fits the view.
+  void setDuration(double seconds);
+  double duration() const { return duration_; }
+  void addTrack(std::unique_ptr<TimelineTrack> track);
+  void clearTracks();
+  std::size_t trackCount() const { return tracks_.size(); }
+  const TimelineTrack& track(std::size_t index) const { return *tracks_.at(index); }
+
+  const TimelineScale& scale() const { return scale_; }
+  /// Sets zoom and position (clamped to the take).
+  void setScale(const TimelineScale& scale);
+  /// Width in pixels of the part that shows time.
+  int contentWidth() const;
+  /// Widget x of time `seconds`, and the time under widget x.
+  double widgetXOf(double seconds) const;
+  double timeAtWidgetX(double x) const;
+
+  double playhead() const { return playhead_; }
+  double selectionStart() const { return selectionStart_; }
+  double selectionEnd() const { return selectionEnd_; }
+  bool hasSelection() const { return selectionEnd_ > selectionStart_; }
+
+public slots:
+  void setPlayhead(double seconds);
+  /// Shows the whole take, and keeps showing it when resized until zoomed or scrolled.
+  void fitAll();
+  /// Zooms by `factor` about the playhead when it is visible, else about the middle.
+  void zoomBy(double factor);
+  void clearSelection();
+  /// When on, a playhead leaving the view scrolls it a page.
+  void setFollowPlayhead(bool follow) { follow_ = follow; }
+
+signals:
+  void seekRequested(double seconds);
+  /// [start, end) in seconds; start == end when the selection was cleared.
+  void selectionChanged(double startSeconds, double endSeconds);
+
+protected:
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+private:
+  struct Row {
+    int top = 0;
+    int height = 0;
+  };
+  std::vector<Row> layoutRows() const;
+  void paintRuler(QPainter& painter) const;
+  void syncScrollBar();
+
+  std::vector<std::unique_ptr<TimelineTrack>> tracks_;
+  QScrollBar* scrollBar_;
+  TimelineScale scale_;
+  double duration_ = 0.0;
+  double playhead_ = 0.0;
+  double selectionStart_ = 0.0;
+  double selectionEnd_ = 0.0;
+  double pressTime_ = 0.0;
+  int pressX_ = 0;
+  bool pressed_ = false;
+  bool dragging_ = false;
+  bool follow_ = true;
+  bool syncing_ = false;
+  bool fitted_ = true; ///< showing the whole take: stays so when resized
+};
+
+} // namespace twh::studio

@@ -1,0 +1,53 @@
+#include "app/studio/WaveformTrack.h"
+
+#include <QPainter>
+#include <QPolygonF>
+#include <cmath>
+
+namespace twh::studio {
+
+WaveformTrack::WaveformTrack(const WaveformPyramid& pyramid, std::span<const float> samples,
+                             int sampleRate)
+    : pyramid_(pyramid), samples_(samples), sampleRate_(sampleRate) {}
+
+void WaveformTrack::paintScale(QPainter& painter, const QRect& header) const {
+  painter.setPen(timelineColors::kDimText);
+  const QRect labels = header.adjusted(0, 2, -4, -2);
+  painter.drawText(labels, Qt::AlignRight | Qt::AlignTop, QStringLiteral("+1"));
+  painter.drawText(labels, Qt::AlignRight | Qt::AlignVCenter, QStringLiteral("0"));
+  painter.drawText(labels, Qt::AlignRight | Qt::AlignBottom, QStringLiteral("-1"));
+}
+
+void WaveformTrack::paint(QPainter& painter, const QRect& area, const TimelineScale& scale) const {
+  const double middle = area.center().y() + 0.5;
+  const double halfHeight = area.height() * 0.5 - 2.0;
+  painter.setPen(timelineColors::kGrid);
+  painter.drawLine(QPointF(area.left(), middle), QPointF(area.right(), middle));
+
+  const double samplesPerPixel = double(sampleRate_) / scale.pixelsPerSecond;
+  painter.setPen(timelineColors::kWaveform);
+  if (samplesPerPixel < 1.0) {
+    const auto first = std::int64_t(std::floor(scale.startSeconds * sampleRate_));
+    const auto last = std::int64_t(std::ceil(scale.timeAt(area.width()) * sampleRate_)) + 1;
+    QPolygonF line;
+    for (std::int64_t s = std::max<std::int64_t>(first, 0);
+         s < std::min<std::int64_t>(last, std::int64_t(samples_.size())); ++s)
+      line << QPointF(area.left() + scale.xOf(double(s) / sampleRate_),
+                      middle - samples_[std::size_t(s)] * halfHeight);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.drawPolyline(line);
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    return;
+  }
+  for (int x = 0; x < area.width(); ++x) {
+    const auto first = std::int64_t(std::floor(scale.timeAt(x) * sampleRate_));
+    const auto end = std::int64_t(std::floor(scale.timeAt(x + 1) * sampleRate_));
+    const SampleRange range = pyramid_.range(first, std::max(end, first + 1));
+    if (range.empty) continue;
+    const double top = middle - range.max * halfHeight;
+    const double bottom = middle - range.min * halfHeight;
+    painter.drawLine(QPointF(area.left() + x + 0.5, top), QPointF(area.left() + x + 0.5, bottom));
+  }
+}
+
+} // namespace twh::studio

@@ -1,0 +1,109 @@
+// twh-studio [TAKE|DIR ...] [--time S] [--screenshot FILE.png] [--settings FILE.ini]
+#include "app/studio/MainWindow.h"
+#include "app/studio/StudioStyle.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QMediaDevices>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTimer>
+#include <cstdio>
+
+namespace {
+
+constexpr int kScreenshotTimeoutMs = 120000;
+
+// Saves the whole window once the take is shown (after `delayMs` for the first frames),
+// then quits; exits 2 if loading fails or never ends.
+void scheduleScreenshot(twh::studio::MainWindow& window, const QString& file, double time) {
+  auto shoot = [&window, file, time] {
+    window.transport().seek(time);
+    QTimer::singleShot(600, &window, [&window, file] {
+      const bool saved = window.grab().save(file);
+      if (!saved) std::fprintf(stderr, "twh-studio: cannot write %s\n", qPrintable(file));
+      QApplication::exit(saved ? 0 : 2);
+    });
+  };
+  QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window, shoot);
+  QObject::connect(&window.jobs(), &twh::studio::BackgroundJob::finished, &window, [&window] {
+    if (!window.take() && !window.lastError().isEmpty()) {
+      std::fprintf(stderr, "twh-studio: %s\n", qPrintable(window.lastError()));
+      QApplication::exit(2);
+    }
+  });
+  QTimer::singleShot(kScreenshotTimeoutMs, &window, [] {
+    std::fprintf(stderr, "twh-studio: the take did not open in time for the screenshot\n");
+    QApplication::exit(2);
+  });
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("twh-studio"));
+  QApplication::setOrganizationName(QStringLiteral("twh"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  twh::studio::applyStudioStyle(app);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      QStringLiteral("TWH Studio: view motion capture takes with their speech. With no take "
+                     "given it opens the built-in demo take."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("paths"),
+                               QStringLiteral("BVH files (paired with their WAV and TSV by "
+                                              "name), WAV/TSV files, or folders of takes."),
+                               QStringLiteral("[TAKE|DIR...]"));
+  const QCommandLineOption time(QStringLiteral("time"), QStringLiteral("Start at S seconds."),
+                                QStringLiteral("S"), QStringLiteral("0"));
+  const QCommandLineOption screenshot(
+      QStringLiteral("screenshot"),
+      QStringLiteral("Open, load, save a screenshot of the whole window to FILE and exit."),
+      QStringLiteral("FILE"));
+  const QCommandLineOption settings(
+      QStringLiteral("settings"),
+      QStringLiteral("Preferences and window layout file (default: the user's config folder)."),
+      QStringLiteral("FILE"));
+  parser.addOptions({time, screenshot, settings});
+  parser.process(app);
+
+  bool timeOk = false;
+  const double startTime = parser.value(time).toDouble(&timeOk);
+  if (!timeOk || startTime < 0.0) {
+    std::fprintf(stderr, "twh-studio: --time expects seconds >= 0, got '%s'\n",
+                 qPrintable(parser.value(time)));
+    return 2;
+  }
+
+  twh::studio::StudioEnvironment environment;
+  environment.settingsFile =
+      parser.isSet(settings)
+          ? parser.value(settings)
+          : QDir(QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation))
+                .filePath(QStringLiteral("twh-studio.ini"));
+  environment.cacheFolder = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+  environment.audioOutputs = QMediaDevices::audioOutputs();
+  if (!environment.audioOutputs.isEmpty())
+    environment.preferredOutput = QMediaDevices::defaultAudioOutput();
+
+  twh::studio::MainWindow window(environment);
+  if (parser.isSet(screenshot))
+    scheduleScreenshot(window, parser.value(screenshot), startTime);
+  else if (startTime > 0.0)
+    QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window,
+                     [&window, startTime] { window.transport().seek(startTime); });
+  window.show();
+
+  const QStringList paths = parser.positionalArguments();
+  QTimer::singleShot(0, &window, [&window, paths] {
+    if (paths.isEmpty())
+      window.openDemoTake();
+    else
+      window.openPaths(paths);
+  });
+  return app.exec();
+}

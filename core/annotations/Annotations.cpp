@@ -1,0 +1,334 @@
+#include "core/annotations/Annotations.h"
+
+#include <algorithm>
+#include <set>
+#include <utility>
+
+namespace twh {
+
+namespace {
+
+Error fail(std::string message) {
+  return Error{"", 0, std::move(message)};
+}
+
+std::string quoted(std::string_view text) {
+  return "'" + std::string(text) + "'";
+}
+
+std::string span(const Interval& interval) {
+  return "[" + std::to_string(interval.startMs) + ", " + std::to_string(interval.endMs) + ") ms";
+}
+
+std::string checkText(std::string_view text, const char* what) {
+  if (text.size() > kMaxTextBytes)
+    return std::string(what) + " is longer than " + std::to_string(kMaxTextBytes) + " bytes";
+  if (!isValidUtf8(text)) return std::string(what) + " is not valid UTF-8";
+  for (unsigned char c : text)
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\r')
+      return std::string(what) + " holds the control character " + std::to_string(c) +
+             " (XML and TextGrid files cannot carry it)";
+  return {};
+}
+
+std::string checkVocabulary(const Vocabulary& vocabulary) {
+  if (auto problem = checkText(vocabulary.name, "vocabulary name"); !problem.empty())
+    return problem;
+  if (vocabulary.name.empty()) return "vocabulary name is empty";
+  if (vocabulary.entries.size() > kMaxVocabularyEntries)
+    return "vocabulary " + quoted(vocabulary.name) + " has more than " +
+           std::to_string(kMaxVocabularyEntries) + " entries";
+  std::set<std::string_view> seen;
+  for (const auto& entry : vocabulary.entries) {
+    if (auto problem = checkText(entry, "vocabulary entry"); !problem.empty()) return problem;
+    if (entry.empty()) return "vocabulary " + quoted(vocabulary.name) + " has an empty entry";
+    if (!seen.insert(entry).second)
+      return "vocabulary " + quoted(vocabulary.name) + " lists " + quoted(entry) + " twice";
+  }
+  return {};
+}
+
+std::string labelOutsideVocabulary(const Interval& interval, const Vocabulary& vocabulary) {
+  std::string list;
+  for (const auto& entry : vocabulary.entries)
+    list += (list.empty() ? "" : ", ") + entry;
+  return "label " + quoted(interval.label) + " at " + span(interval) +
+         " is not in the vocabulary " + quoted(vocabulary.name) + " (" + list + ")";
+}
+
+bool lacksLabel(const Tier& tier, const Interval& interval) {
+  return tier.vocabulary && !interval.label.empty() && !tier.vocabulary->contains(interval.label);
+}
+
+} // namespace
+
+bool Vocabulary::contains(std::string_view label) const {
+  return std::find(entries.begin(), entries.end(), label) != entries.end();
+}
+
+std::optional<std::size_t> Tier::intervalAt(std::int64_t timeMs) const {
+  auto after = std::upper_bound(intervals.begin(), intervals.end(), timeMs,
+                                [](std::int64_t t, const Interval& i) { return t < i.startMs; });
+  if (after == intervals.begin()) return std::nullopt;
+  const auto candidate = std::size_t(after - intervals.begin()) - 1;
+  if (timeMs < intervals[candidate].endMs) return candidate;
+  return std::nullopt;
+}
+
+bool isValidUtf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    if (lead < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+    if ((lead & 0xE0) == 0xC0)
+      length = 2, code = lead & 0x1F;
+    else if ((lead & 0xF0) == 0xE0)
+      length = 3, code = lead & 0x0F;
+    else if ((lead & 0xF8) == 0xF0)
+      length = 4, code = lead & 0x07;
+    else
+      return false;
+    if (i + length > text.size()) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    static constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+      return false;
+    i += length;
+  }
+  return true;
+}
+
+std::string validateInterval(const Interval& interval) {
+  if (interval.startMs < 0) return "start " + std::to_string(interval.startMs) + " ms is negative";
+  if (interval.endMs <= interval.startMs)
+    return "end " + std::to_string(interval.endMs) + " ms is not after start " +
+           std::to_string(interval.startMs) + " ms";
+  if (interval.endMs > kMaxTimeMs)
+    return "end " + std::to_string(interval.endMs) + " ms is past the limit of " +
+           std::to_string(kMaxTimeMs) + " ms";
+  if (auto problem = checkText(interval.label, "label"); !problem.empty()) return problem;
+  return checkText(interval.note, "note");
+}
+
+std::string validateTier(const Tier& tier, const std::string& where) {
+  if (tier.name.empty()) return where + ": the tier name is empty";
+  if (auto problem = checkText(tier.name, "tier name"); !problem.empty())
+    return where + ": " + problem;
+  if (auto problem = checkText(tier.participant, "participant"); !problem.empty())
+    return where + ": " + problem;
+  if (tier.vocabulary)
+    if (auto problem = checkVocabulary(*tier.vocabulary); !problem.empty())
+      return where + ": " + problem;
+  if (tier.intervals.size() > kMaxIntervalsPerTier)
+    return where + ": more than " + std::to_string(kMaxIntervalsPerTier) + " intervals";
+  for (std::size_t i = 0; i < tier.intervals.size(); ++i) {
+    const Interval& interval = tier.intervals[i];
+    if (auto problem = validateInterval(interval); !problem.empty()) return where + ": " + problem;
+    if (lacksLabel(tier, interval))
+      return where + ": " + labelOutsideVocabulary(interval, *tier.vocabulary);
+    if (i > 0 && interval.startMs < tier.intervals[i - 1].endMs)
+      return where + ": interval " + span(interval) + " overlaps " + span(tier.intervals[i - 1]) +
+             (interval.startMs < tier.intervals[i - 1].startMs ? " (intervals out of order)" : "");
+  }
+  return {};
+}
+
+std::optional<std::size_t> AnnotationDocument::findTier(std::string_view name) const {
+  for (std::size_t i = 0; i < tiers_.size(); ++i)
+    if (tiers_[i].name == name) return i;
+  return std::nullopt;
+}
+
+std::size_t AnnotationDocument::intervalCount() const {
+  std::size_t count = 0;
+  for (const auto& tier : tiers_)
+    count += tier.intervals.size();
+  return count;
+}
+
+std::optional<Error> AnnotationDocument::checkTierIndex(std::size_t index) const {
+  if (index < tiers_.size()) return std::nullopt;
+  return fail("no tier " + std::to_string(index) + " (there are " + std::to_string(tiers_.size()) +
+              ")");
+}
+
+std::optional<Error> AnnotationDocument::checkIntervalIndex(std::size_t tier,
+                                                            std::size_t index) const {
+  if (auto error = checkTierIndex(tier)) return error;
+  if (index < tiers_[tier].intervals.size()) return std::nullopt;
+  return fail("no interval " + std::to_string(index) + " on tier " + quoted(tiers_[tier].name) +
+              " (it has " + std::to_string(tiers_[tier].intervals.size()) + ")");
+}
+
+Result<std::size_t> AnnotationDocument::placeFor(std::size_t tierIndex, const Interval& interval,
+                                                 std::size_t ignore) const {
+  const Tier& tier = tiers_[tierIndex];
+  const std::string where = "tier " + quoted(tier.name) + ": ";
+  if (auto problem = validateInterval(interval); !problem.empty()) return fail(where + problem);
+  if (lacksLabel(tier, interval))
+    return fail(where + labelOutsideVocabulary(interval, *tier.vocabulary));
+  const auto& intervals = tier.intervals;
+  auto position = std::lower_bound(intervals.begin(), intervals.end(), interval.startMs,
+                                   [](const Interval& i, std::int64_t t) { return i.startMs < t; });
+  std::size_t index = std::size_t(position - intervals.begin());
+  // The neighbours once the ignored interval is out: the one before and the one at `index`.
+  auto overlaps = [&](std::size_t k) {
+    return k != ignore && k < intervals.size() && intervals[k].startMs < interval.endMs &&
+           interval.startMs < intervals[k].endMs;
+  };
+  for (std::size_t k : {index == 0 ? SIZE_MAX : index - 1, index, index + 1})
+    if (overlaps(k))
+      return fail(where + "interval " + span(interval) + " overlaps " + span(intervals[k]) +
+                  (intervals[k].label.empty() ? "" : " (" + quoted(intervals[k].label) + ")"));
+  if (ignore != SIZE_MAX && ignore < index) --index;
+  return index;
+}
+
+Result<std::size_t> AnnotationDocument::addTier(Tier tier, std::size_t index) {
+  if (tiers_.size() >= kMaxTiers)
+    return fail("a document holds at most " + std::to_string(kMaxTiers) + " tiers");
+  std::stable_sort(tier.intervals.begin(), tier.intervals.end(),
+                   [](const Interval& a, const Interval& b) { return a.startMs < b.startMs; });
+  if (auto problem = validateTier(tier, "tier " + quoted(tier.name)); !problem.empty())
+    return fail(problem);
+  if (findTier(tier.name)) return fail("there is already a tier named " + quoted(tier.name));
+  index = std::min(index, tiers_.size());
+  tiers_.insert(tiers_.begin() + std::ptrdiff_t(index), std::move(tier));
+  return index;
+}
+
+Result<Tier> AnnotationDocument::removeTier(std::size_t index) {
+  if (auto error = checkTierIndex(index)) return *error;
+  Tier removed = std::move(tiers_[index]);
+  tiers_.erase(tiers_.begin() + std::ptrdiff_t(index));
+  return removed;
+}
+
+Result<std::string> AnnotationDocument::renameTier(std::size_t index, std::string name) {
+  if (auto error = checkTierIndex(index)) return *error;
+  if (name.empty()) return fail("a tier name cannot be empty");
+  if (auto problem = checkText(name, "tier name"); !problem.empty()) return fail(problem);
+  if (auto other = findTier(name); other && *other != index)
+    return fail("there is already a tier named " + quoted(name));
+  return std::exchange(tiers_[index].name, std::move(name));
+}
+
+Result<std::string> AnnotationDocument::setParticipant(std::size_t index, std::string participant) {
+  if (auto error = checkTierIndex(index)) return *error;
+  if (auto problem = checkText(participant, "participant"); !problem.empty()) return fail(problem);
+  return std::exchange(tiers_[index].participant, std::move(participant));
+}
+
+Result<std::optional<Vocabulary>>
+AnnotationDocument::setVocabulary(std::size_t index, std::optional<Vocabulary> vocabulary) {
+  if (auto error = checkTierIndex(index)) return *error;
+  Tier& tier = tiers_[index];
+  const std::string where = "tier " + quoted(tier.name) + ": ";
+  if (vocabulary) {
+    if (auto problem = checkVocabulary(*vocabulary); !problem.empty()) return fail(where + problem);
+    for (const auto& interval : tier.intervals)
+      if (!interval.label.empty() && !vocabulary->contains(interval.label))
+        return fail(where + labelOutsideVocabulary(interval, *vocabulary));
+  }
+  return std::exchange(tier.vocabulary, std::move(vocabulary));
+}
+
+Result<std::optional<Vocabulary>> AnnotationDocument::addVocabularyEntry(std::size_t index,
+                                                                         std::string entry) {
+  if (auto error = checkTierIndex(index)) return *error;
+  if (!tiers_[index].vocabulary)
+    return fail("tier " + quoted(tiers_[index].name) + " has no vocabulary");
+  Vocabulary changed = *tiers_[index].vocabulary;
+  changed.entries.push_back(std::move(entry));
+  return setVocabulary(index, std::move(changed));
+}
+
+Result<std::optional<Vocabulary>>
+AnnotationDocument::removeVocabularyEntry(std::size_t index, std::string_view entry) {
+  if (auto error = checkTierIndex(index)) return *error;
+  const Tier& tier = tiers_[index];
+  if (!tier.vocabulary || !tier.vocabulary->contains(entry))
+    return fail("tier " + quoted(tier.name) + ": the vocabulary has no entry " + quoted(entry));
+  Vocabulary changed = *tier.vocabulary;
+  std::erase(changed.entries, entry);
+  return setVocabulary(index, std::move(changed));
+}
+
+Result<std::size_t> AnnotationDocument::addInterval(std::size_t tier, Interval interval) {
+  if (auto error = checkTierIndex(tier)) return *error;
+  auto& intervals = tiers_[tier].intervals;
+  if (intervals.size() >= kMaxIntervalsPerTier)
+    return fail("tier " + quoted(tiers_[tier].name) + " already holds " +
+                std::to_string(kMaxIntervalsPerTier) + " intervals");
+  auto place = placeFor(tier, interval, SIZE_MAX);
+  if (!place) return place.error();
+  intervals.insert(intervals.begin() + std::ptrdiff_t(*place), std::move(interval));
+  return *place;
+}
+
+Result<Interval> AnnotationDocument::removeInterval(std::size_t tier, std::size_t index) {
+  if (auto error = checkIntervalIndex(tier, index)) return *error;
+  auto& intervals = tiers_[tier].intervals;
+  Interval removed = std::move(intervals[index]);
+  intervals.erase(intervals.begin() + std::ptrdiff_t(index));
+  return removed;
+}
+
+Result<IntervalEdit> AnnotationDocument::replaceInterval(std::size_t tier, std::size_t index,
+                                                         Interval interval) {
+  if (auto error = checkIntervalIndex(tier, index)) return *error;
+  auto place = placeFor(tier, interval, index);
+  if (!place) return place.error();
+  auto& intervals = tiers_[tier].intervals;
+  IntervalEdit edit{*place, std::move(intervals[index])};
+  intervals.erase(intervals.begin() + std::ptrdiff_t(index));
+  intervals.insert(intervals.begin() + std::ptrdiff_t(*place), std::move(interval));
+  return edit;
+}
+
+Result<IntervalEdit> AnnotationDocument::moveInterval(std::size_t tier, std::size_t index,
+                                                      std::int64_t deltaMs) {
+  if (auto error = checkIntervalIndex(tier, index)) return *error;
+  Interval moved = tiers_[tier].intervals[index];
+  if (deltaMs > kMaxTimeMs || deltaMs < -kMaxTimeMs)
+    return fail("a move of " + std::to_string(deltaMs) + " ms is past the time limit");
+  moved.startMs += deltaMs;
+  moved.endMs += deltaMs;
+  return replaceInterval(tier, index, std::move(moved));
+}
+
+Result<IntervalEdit> AnnotationDocument::resizeInterval(std::size_t tier, std::size_t index,
+                                                        std::int64_t startMs, std::int64_t endMs) {
+  if (auto error = checkIntervalIndex(tier, index)) return *error;
+  Interval resized = tiers_[tier].intervals[index];
+  resized.startMs = startMs;
+  resized.endMs = endMs;
+  return replaceInterval(tier, index, std::move(resized));
+}
+
+Result<IntervalEdit> AnnotationDocument::setLabel(std::size_t tier, std::size_t index,
+                                                  std::string label) {
+  if (auto error = checkIntervalIndex(tier, index)) return *error;
+  Interval relabelled = tiers_[tier].intervals[index];
+  relabelled.label = std::move(label);
+  return replaceInterval(tier, index, std::move(relabelled));
+}
+
+Result<IntervalEdit> AnnotationDocument::setNote(std::size_t tier, std::size_t index,
+                                                 std::string note) {
+  if (auto error = checkIntervalIndex(tier, index)) return *error;
+  Interval noted = tiers_[tier].intervals[index];
+  noted.note = std::move(note);
+  return replaceInterval(tier, index, std::move(noted));
+}
+
+} // namespace twh

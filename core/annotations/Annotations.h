@@ -1,0 +1,145 @@
+#pragma once
+
+#include "core/Error.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace twh {
+
+/// Upper bounds every reader checks before allocating, and every edit enforces.
+inline constexpr std::size_t kMaxTiers = 1000;
+inline constexpr std::size_t kMaxIntervalsPerTier = 1'000'000;
+inline constexpr std::size_t kMaxVocabularyEntries = 10'000;
+inline constexpr std::size_t kMaxTextBytes = 65'536;
+/// 1000 hours: far beyond any take, small enough that sums of durations never overflow.
+inline constexpr std::int64_t kMaxTimeMs = 3'600'000'000;
+
+/// One labelled stretch of time on a tier, [startMs, endMs) in integer milliseconds.
+/// The label may be empty (an interval not yet labelled); the note is free text.
+struct Interval {
+  std::int64_t startMs = 0;
+  std::int64_t endMs = 0;
+  std::string label;
+  std::string note;
+
+  std::int64_t durationMs() const { return endMs - startMs; }
+  bool operator==(const Interval&) const = default;
+};
+
+/// A controlled vocabulary: the only labels a tier accepts (plus the empty label). Its name
+/// becomes the CV_ID in ELAN files. Entries are unique and non-empty.
+struct Vocabulary {
+  std::string name;
+  std::vector<std::string> entries;
+
+  bool contains(std::string_view label) const;
+  bool operator==(const Vocabulary&) const = default;
+};
+
+/// A named row of intervals, sorted by start and never overlapping (touching is fine).
+/// The participant (empty when unknown) is the person the tier describes.
+struct Tier {
+  std::string name;
+  std::string participant;
+  std::optional<Vocabulary> vocabulary;
+  std::vector<Interval> intervals;
+
+  /// Index of the interval holding timeMs, if any.
+  std::optional<std::size_t> intervalAt(std::int64_t timeMs) const;
+  bool operator==(const Tier&) const = default;
+};
+
+/// What an interval edit did: where the interval now is, and what it was before, so that
+/// replaceInterval(tier, index, previous) undoes it.
+struct IntervalEdit {
+  std::size_t index = 0;
+  Interval previous;
+};
+
+/// The annotations of one take: tiers in display order. Every mutating operation checks
+/// the invariants first (unique non-empty tier names, intervals valid, sorted,
+/// non-overlapping, labels in the tier's vocabulary, texts in valid UTF-8 without control
+/// characters other than tab and line breaks, the size limits above)
+/// and either refuses with an Error naming the problem, leaving the document unchanged,
+/// or does the change and returns what an undo needs. Each comment names the inverse.
+class AnnotationDocument {
+public:
+  const std::vector<Tier>& tiers() const { return tiers_; }
+  const Tier& tier(std::size_t index) const { return tiers_.at(index); }
+  std::optional<std::size_t> findTier(std::string_view name) const;
+  std::size_t intervalCount() const;
+  bool operator==(const AnnotationDocument&) const = default;
+
+  /// Inserts a whole tier (its intervals may be in any order; they are sorted) at `index`
+  /// (clamped to the end); returns the index. Inverse: removeTier(index).
+  Result<std::size_t> addTier(Tier tier, std::size_t index = SIZE_MAX);
+  /// Removes a tier and returns it. Inverse: addTier(removed, index).
+  Result<Tier> removeTier(std::size_t index);
+  /// Renames a tier; returns the old name. Inverse: renameTier(index, old).
+  Result<std::string> renameTier(std::size_t index, std::string name);
+  /// Sets the participant (empty for none); returns the old one. Inverse: the same call.
+  Result<std::string> setParticipant(std::size_t index, std::string participant);
+  /// Sets or clears the vocabulary; refuses one that a current label is missing from.
+  /// Returns the old vocabulary. Inverse: setVocabulary(index, old).
+  Result<std::optional<Vocabulary>> setVocabulary(std::size_t index,
+                                                  std::optional<Vocabulary> vocabulary);
+  /// Appends an entry to the tier's vocabulary. Inverse: setVocabulary(index, returned).
+  Result<std::optional<Vocabulary>> addVocabularyEntry(std::size_t index, std::string entry);
+  /// Removes an entry no interval uses. Inverse: setVocabulary(index, returned).
+  Result<std::optional<Vocabulary>> removeVocabularyEntry(std::size_t index,
+                                                          std::string_view entry);
+
+  /// Inserts an interval in order; returns its index. Inverse: removeInterval(tier, index).
+  Result<std::size_t> addInterval(std::size_t tier, Interval interval);
+  /// Removes an interval and returns it. Inverse: addInterval(tier, removed).
+  Result<Interval> removeInterval(std::size_t tier, std::size_t index);
+  /// Replaces an interval (new bounds, label or note), keeping the tier sorted. Inverse:
+  /// replaceInterval(tier, edit.index, edit.previous).
+  Result<IntervalEdit> replaceInterval(std::size_t tier, std::size_t index, Interval interval);
+  /// Shifts an interval by deltaMs (a drag of its body). Same inverse as replaceInterval.
+  Result<IntervalEdit> moveInterval(std::size_t tier, std::size_t index, std::int64_t deltaMs);
+  /// New bounds, same label and note (a drag of an edge). Same inverse as replaceInterval.
+  Result<IntervalEdit> resizeInterval(std::size_t tier, std::size_t index, std::int64_t startMs,
+                                      std::int64_t endMs);
+  /// New label. Same inverse as replaceInterval.
+  Result<IntervalEdit> setLabel(std::size_t tier, std::size_t index, std::string label);
+  /// New note. Same inverse as replaceInterval.
+  Result<IntervalEdit> setNote(std::size_t tier, std::size_t index, std::string note);
+
+private:
+  std::optional<Error> checkTierIndex(std::size_t index) const;
+  std::optional<Error> checkIntervalIndex(std::size_t tier, std::size_t index) const;
+  /// Where `interval` would go in tier `tier` with the interval at `ignore` taken out, or
+  /// why it cannot go there (bad bounds, overlap, label outside the vocabulary).
+  Result<std::size_t> placeFor(std::size_t tier, const Interval& interval,
+                               std::size_t ignore) const;
+
+  std::vector<Tier> tiers_;
+};
+
+/// What an import from another tool's format brought in: the tiers we could represent,
+/// and one line for each thing not carried over (`skipped`) or carried over changed
+/// (`adjusted`), naming the tier.
+struct AnnotationImport {
+  AnnotationDocument document;
+  std::vector<std::string> skipped;
+  std::vector<std::string> adjusted;
+};
+
+/// Checks a whole tier against the invariants, with the intervals in the order given.
+/// `where` prefixes messages ("tier 'x'"). An empty message means valid.
+std::string validateTier(const Tier& tier, const std::string& where);
+
+/// Checks one interval's bounds and texts on its own (not against its neighbours).
+std::string validateInterval(const Interval& interval);
+
+/// True when the bytes are well-formed UTF-8 (no overlongs, surrogates or values past
+/// U+10FFFF), as JSON and XML writers need.
+bool isValidUtf8(std::string_view text);
+
+} // namespace twh

@@ -1,0 +1,19 @@
+# Annotation tiers of labelled intervals: the model with its checked edits, the native JSON
+# sidecar, ELAN EAF 3.0, Praat TextGrid and CSV exchange, statistics.
+find_package(pugixml REQUIRED CONFIG)
+
+add_library(twh_annotations STATIC
+  AnnotationCsv.cpp
+  AnnotationJson.cpp
+  AnnotationStats.cpp
+  Annotations.cpp
+  EafReader.cpp
+  EafWriter.cpp
+  TextFile.cpp
+  TextGridReader.cpp
+  TextGridWriter.cpp
+  TierTemplates.cpp
+)
+target_include_directories(twh_annotations PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(twh_annotations
+  PRIVATE twh_features twh_io nlohmann_json::nlohmann_json pugixml::pugixml)

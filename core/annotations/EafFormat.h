@@ -1,0 +1,62 @@
+#pragma once
+
+#include "core/Error.h"
+#include "core/annotations/Annotations.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace twh {
+
+/// Parses an ELAN EAF file (2.7 to 3.0). Time-alignable tiers become tiers (a dependent
+/// Time_Subdivision or Included_In tier becomes an independent one, reported); boundaries
+/// left unaligned in the file are spread evenly between their aligned neighbours, as ELAN
+/// shows them. Skipped with a report: symbolic tiers (REF_ANNOTATION), annotations whose
+/// times cannot be resolved, empty or inverted ones, overlapping ones. Our own note tiers
+/// (linguistic type "twh-note") come back as interval notes. Refuses, naming the file and
+/// line: malformed XML, a root other than ANNOTATION_DOCUMENT, TIME_UNITS other than
+/// milliseconds, time values that are not integers within kMaxTimeMs, references to
+/// unknown time slots, more than kMaxTiers tiers.
+Result<AnnotationImport> parseEaf(std::string_view text, const std::string& file);
+
+/// Reads and parses an EAF file (at most kMaxAnnotationFileBytes).
+Result<AnnotationImport> readEaf(const std::filesystem::path& file);
+
+/// The media and linked files named in an exported HEADER, as absolute and relative URLs.
+struct EafLinks {
+  std::string mediaUrl;         ///< file:///... of the WAV; empty: no MEDIA_DESCRIPTOR
+  std::string relativeMediaUrl; ///< "./take.wav", relative to the EAF's folder
+  std::string featuresUrl; ///< file:///... of the feature CSV; empty: no LINKED_FILE_DESCRIPTOR
+  std::string relativeFeaturesUrl;
+  std::string date; ///< xsd:dateTime, e.g. "2024-05-01T12:00:00Z"
+};
+
+/// The EAF 3.0 text of a document (valid against EAFv3.0.xsd): one TIER per tier (with its
+/// PARTICIPANT), a LINGUISTIC_TYPE per vocabulary pointing to its CONTROLLED_VOCABULARY
+/// (CV_ENTRY_ML / CVE_VALUE, language "und"), ALIGNABLE_ANNOTATIONs on TIME_SLOTs in ms,
+/// and for a tier with notes a symbolically associated tier "<name> notes" of type
+/// "twh-note" holding them.
+std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks& links);
+
+/// `file://` URL of an absolute path, percent-encoding bytes outside [A-Za-z0-9-._~/].
+std::string fileUrl(const std::filesystem::path& absolutePath);
+
+/// What writeEaf wrote.
+struct EafExport {
+  std::filesystem::path eaf;
+  std::optional<std::filesystem::path> featuresCsv; ///< written when a WAV was given
+};
+
+/// Writes `eaf` atomically. With a WAV, names it as the media and writes the GeMAPS
+/// loudness and alpha ratio of the WAV (100 frames a second) to `<eaf stem>.features.csv`
+/// beside the EAF, linked as a secondary file ELAN's time-series viewer reads: the CSV of
+/// writeFeatureCsv with its header line turned into a '#' comment (ELAN reads every other
+/// line as data) and times in seconds with a decimal point (ELAN's "ss.ms" time format).
+/// Refuses, naming the file: an unreadable WAV, a failed write.
+Result<EafExport> writeEaf(const std::filesystem::path& eaf, const AnnotationDocument& document,
+                           const std::optional<std::filesystem::path>& wav);
+
+} // namespace twh

@@ -1,0 +1,407 @@
+#include "core/annotations/EafFormat.h"
+#include "core/annotations/TextFile.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <map>
+#include <pugixml.hpp>
+#include <set>
+#include <unordered_map>
+
+namespace twh {
+
+namespace {
+
+/// Unaligned boundaries further than this from an aligned one along a tier are not resolved.
+constexpr std::size_t kMaxUnalignedRun = 10'000;
+
+struct LinguisticType {
+  bool timeAlignable = true;
+  std::string constraint;
+  std::string vocabulary;
+};
+
+/// A controlled vocabulary as the file has it: entry values per language, in order.
+struct FileVocabulary {
+  bool external = false;
+  std::vector<std::string> entryIds;
+  std::vector<std::map<std::string, std::string>> values; ///< language -> value, one per entry
+  std::vector<std::string> languages;                     ///< in order of first use
+};
+
+struct RawAnnotation {
+  std::string id;
+  std::string slot1;
+  std::string slot2;
+  std::string value;
+};
+
+class EafParser {
+public:
+  EafParser(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') newlines_.push_back(i);
+  }
+
+  Result<AnnotationImport> run();
+
+private:
+  std::size_t lineOf(std::ptrdiff_t offset) const {
+    if (offset < 0) return 0;
+    return std::size_t(std::lower_bound(newlines_.begin(), newlines_.end(), std::size_t(offset)) -
+                       newlines_.begin()) +
+           1;
+  }
+  Error fail(const pugi::xml_node& node, std::string message) const {
+    return Error{file_, lineOf(node.offset_debug()), std::move(message)};
+  }
+
+  std::optional<Error> readTimeSlots(const pugi::xml_node& root);
+  void readTypes(const pugi::xml_node& root);
+  void readVocabularies(const pugi::xml_node& root);
+  std::optional<Vocabulary> vocabularyFor(const std::string& cvId, const std::string& language,
+                                          const std::string& tierName);
+  Result<bool> readTier(const pugi::xml_node& tier);
+  std::optional<std::int64_t>
+  resolve(const std::string& slot, const std::unordered_map<std::string, std::string>& previous,
+          const std::unordered_map<std::string, std::string>& next) const;
+  void readNotes(const pugi::xml_node& tier, const std::string& tierName);
+
+  std::string_view text_;
+  std::string file_;
+  std::vector<std::size_t> newlines_;
+  std::unordered_map<std::string, std::optional<std::int64_t>> slots_;
+  std::map<std::string, LinguisticType> types_;
+  std::map<std::string, FileVocabulary> vocabularies_;
+  /// Annotation id -> (tier index, interval start) of every imported interval, for notes.
+  std::unordered_map<std::string, std::pair<std::size_t, std::int64_t>> imported_;
+  AnnotationImport result_;
+};
+
+std::optional<std::int64_t> parseMs(const char* text) {
+  std::int64_t value = 0;
+  const char* end = text + std::strlen(text);
+  auto [ptr, ec] = std::from_chars(text, end, value);
+  if (ec != std::errc() || ptr != end || value < 0 || value > kMaxTimeMs) return std::nullopt;
+  return value;
+}
+
+std::optional<Error> EafParser::readTimeSlots(const pugi::xml_node& root) {
+  for (const auto& slot : root.child("TIME_ORDER").children("TIME_SLOT")) {
+    const std::string id = slot.attribute("TIME_SLOT_ID").value();
+    if (id.empty()) return fail(slot, "TIME_SLOT without a TIME_SLOT_ID");
+    std::optional<std::int64_t> time;
+    if (const auto value = slot.attribute("TIME_VALUE")) {
+      time = parseMs(value.value());
+      if (!time)
+        return fail(slot, "TIME_SLOT " + id +
+                              ": expected TIME_VALUE in whole milliseconds from 0 to " +
+                              std::to_string(kMaxTimeMs) + ", found '" + value.value() + "'");
+    }
+    if (!slots_.emplace(id, time).second)
+      return fail(slot, "TIME_SLOT_ID " + id + " is used twice");
+  }
+  return std::nullopt;
+}
+
+void EafParser::readTypes(const pugi::xml_node& root) {
+  for (const auto& type : root.children("LINGUISTIC_TYPE")) {
+    LinguisticType read;
+    read.timeAlignable =
+        std::strcmp(type.attribute("TIME_ALIGNABLE").as_string("true"), "false") != 0;
+    read.constraint = type.attribute("CONSTRAINTS").value();
+    read.vocabulary = type.attribute("CONTROLLED_VOCABULARY_REF").value();
+    types_[type.attribute("LINGUISTIC_TYPE_ID").value()] = read;
+  }
+}
+
+void EafParser::readVocabularies(const pugi::xml_node& root) {
+  for (const auto& cv : root.children("CONTROLLED_VOCABULARY")) {
+    FileVocabulary vocabulary;
+    auto addLanguage = [&](const std::string& language) {
+      if (std::find(vocabulary.languages.begin(), vocabulary.languages.end(), language) ==
+          vocabulary.languages.end())
+        vocabulary.languages.push_back(language);
+    };
+    for (const auto& entry : cv.children()) {
+      std::map<std::string, std::string> values;
+      if (!std::strcmp(entry.name(), "CV_ENTRY_ML")) {
+        for (const auto& value : entry.children("CVE_VALUE")) {
+          values.emplace(value.attribute("LANG_REF").value(), value.text().get());
+          addLanguage(value.attribute("LANG_REF").value());
+        }
+      } else if (!std::strcmp(entry.name(), "CV_ENTRY")) { // EAF 2.7: one value, no language
+        values.emplace("", entry.text().get());
+        addLanguage("");
+      } else {
+        continue;
+      }
+      vocabulary.entryIds.push_back(entry.attribute("CVE_ID").value());
+      vocabulary.values.push_back(std::move(values));
+    }
+    vocabulary.external = vocabulary.values.empty() && cv.attribute("EXT_REF");
+    vocabularies_[cv.attribute("CV_ID").value()] = std::move(vocabulary);
+  }
+}
+
+std::optional<Vocabulary> EafParser::vocabularyFor(const std::string& cvId,
+                                                   const std::string& tierLanguage,
+                                                   const std::string& tierName) {
+  const auto found = vocabularies_.find(cvId);
+  if (found == vocabularies_.end()) {
+    result_.adjusted.push_back("tier '" + tierName + "': its controlled vocabulary '" + cvId +
+                               "' is not in the file; imported without a vocabulary");
+    return std::nullopt;
+  }
+  const FileVocabulary& file = found->second;
+  if (file.external) {
+    result_.adjusted.push_back("tier '" + tierName + "': controlled vocabulary '" + cvId +
+                               "' is external; imported without a vocabulary");
+    return std::nullopt;
+  }
+  std::string language = file.languages.empty() ? "" : file.languages.front();
+  if (std::find(file.languages.begin(), file.languages.end(), tierLanguage) != file.languages.end())
+    language = tierLanguage;
+  Vocabulary vocabulary{cvId, {}};
+  for (const auto& values : file.values) {
+    const auto value = values.find(language);
+    const std::string& text = value != values.end() ? value->second : values.begin()->second;
+    if (!text.empty() && !vocabulary.contains(text)) vocabulary.entries.push_back(text);
+  }
+  if (file.languages.size() > 1)
+    result_.adjusted.push_back("tier '" + tierName + "': controlled vocabulary '" + cvId +
+                               "' imported in language '" + language + "' only (it has " +
+                               std::to_string(file.languages.size()) + ")");
+  return vocabulary;
+}
+
+std::optional<std::int64_t>
+EafParser::resolve(const std::string& slot,
+                   const std::unordered_map<std::string, std::string>& previous,
+                   const std::unordered_map<std::string, std::string>& next) const {
+  auto timeOf = [&](const std::string& id) -> std::optional<std::int64_t> {
+    const auto found = slots_.find(id);
+    return found == slots_.end() ? std::nullopt : found->second;
+  };
+  if (auto time = timeOf(slot)) return time;
+  // Walk to the aligned boundaries on either side along this tier's chain of annotations.
+  std::string before = slot, after = slot;
+  std::size_t stepsBack = 0, stepsForward = 0;
+  std::optional<std::int64_t> from, to;
+  while (!from && stepsBack < kMaxUnalignedRun) {
+    const auto link = previous.find(before);
+    if (link == previous.end()) return std::nullopt;
+    before = link->second;
+    ++stepsBack;
+    from = timeOf(before);
+  }
+  while (!to && stepsForward < kMaxUnalignedRun) {
+    const auto link = next.find(after);
+    if (link == next.end()) return std::nullopt;
+    after = link->second;
+    ++stepsForward;
+    to = timeOf(after);
+  }
+  if (!from || !to) return std::nullopt;
+  return *from + (*to - *from) * std::int64_t(stepsBack) / std::int64_t(stepsBack + stepsForward);
+}
+
+Result<bool> EafParser::readTier(const pugi::xml_node& element) {
+  const std::string name = element.attribute("TIER_ID").value();
+  const std::string typeId = element.attribute("LINGUISTIC_TYPE_REF").value();
+  const std::string parent = element.attribute("PARENT_REF").value();
+  const auto type = types_.find(typeId);
+  const std::size_t annotationCount = std::size_t(
+      std::distance(element.children("ANNOTATION").begin(), element.children("ANNOTATION").end()));
+  if (type == types_.end()) {
+    result_.skipped.push_back("tier '" + name + "': its LINGUISTIC_TYPE '" + typeId +
+                              "' is not in the file (" + std::to_string(annotationCount) +
+                              " annotations)");
+    return false;
+  }
+  if (!type->second.timeAlignable || element.child("ANNOTATION").child("REF_ANNOTATION")) {
+    if (typeId == "twh-note" && type->second.constraint == "Symbolic_Association")
+      return false; // read later
+    const std::string constraint =
+        type->second.constraint.empty() ? "not time-alignable" : type->second.constraint;
+    result_.skipped.push_back("tier '" + name + "' (" + constraint +
+                              (parent.empty() ? "" : " of '" + parent + "'") +
+                              "): " + std::to_string(annotationCount) + " reference annotations");
+    return false;
+  }
+  if (annotationCount > kMaxIntervalsPerTier)
+    return fail(element, "tier '" + name + "' has " + std::to_string(annotationCount) +
+                             " annotations, more than " + std::to_string(kMaxIntervalsPerTier));
+
+  std::vector<RawAnnotation> raw;
+  std::unordered_map<std::string, std::string> previous, next;
+  for (const auto& annotation : element.children("ANNOTATION")) {
+    const auto alignable = annotation.child("ALIGNABLE_ANNOTATION");
+    if (!alignable) continue;
+    RawAnnotation item{alignable.attribute("ANNOTATION_ID").value(),
+                       alignable.attribute("TIME_SLOT_REF1").value(),
+                       alignable.attribute("TIME_SLOT_REF2").value(),
+                       alignable.child("ANNOTATION_VALUE").text().get()};
+    for (const auto* slot : {&item.slot1, &item.slot2})
+      if (!slots_.count(*slot))
+        return fail(alignable, "annotation " + item.id + " on tier '" + name +
+                                   "' refers to time slot '" + *slot +
+                                   "', which TIME_ORDER does not define");
+    next[item.slot1] = item.slot2;
+    previous[item.slot2] = item.slot1;
+    raw.push_back(std::move(item));
+  }
+
+  Tier tier;
+  tier.name = name;
+  for (int n = 2; result_.document.findTier(tier.name); ++n)
+    tier.name = name + " " + std::to_string(n);
+  if (tier.name != name)
+    result_.adjusted.push_back("tier '" + name + "' renamed '" + tier.name + "' (name used twice)");
+  tier.participant = element.attribute("PARTICIPANT").value();
+  if (!type->second.vocabulary.empty())
+    tier.vocabulary =
+        vocabularyFor(type->second.vocabulary, element.attribute("LANG_REF").value(), tier.name);
+  if (!parent.empty())
+    result_.adjusted.push_back(
+        "tier '" + tier.name + "' imported as an independent tier (it was " +
+        (type->second.constraint.empty() ? "dependent" : type->second.constraint) + " of '" +
+        parent + "')");
+
+  std::size_t unresolved = 0, empty = 0, interpolated = 0, invalid = 0;
+  std::vector<std::pair<Interval, std::string>> intervals;
+  for (const auto& item : raw) {
+    const auto start = resolve(item.slot1, previous, next),
+               end = resolve(item.slot2, previous, next);
+    if (!start || !end) {
+      ++unresolved;
+      continue;
+    }
+    if (*end <= *start) {
+      ++empty;
+      continue;
+    }
+    if (!slots_[item.slot1] || !slots_[item.slot2]) ++interpolated;
+    Interval interval{*start, *end, item.value, {}};
+    if (!validateInterval(interval).empty()) {
+      ++invalid;
+      continue;
+    }
+    intervals.emplace_back(std::move(interval), item.id);
+  }
+  std::stable_sort(intervals.begin(), intervals.end(),
+                   [](const auto& a, const auto& b) { return a.first.startMs < b.first.startMs; });
+  std::vector<std::string> outside;
+  std::size_t overlapping = 0;
+  std::vector<std::string> keptIds;
+  for (auto& [interval, id] : intervals) {
+    if (!tier.intervals.empty() && interval.startMs < tier.intervals.back().endMs) {
+      ++overlapping;
+      continue;
+    }
+    if (tier.vocabulary && !interval.label.empty() && !tier.vocabulary->contains(interval.label)) {
+      tier.vocabulary->entries.push_back(interval.label);
+      outside.push_back(interval.label);
+    }
+    tier.intervals.push_back(std::move(interval));
+    keptIds.push_back(id);
+  }
+  auto report = [&](std::vector<std::string>& list, std::size_t count, const std::string& what) {
+    if (count) list.push_back("tier '" + tier.name + "': " + std::to_string(count) + " " + what);
+  };
+  report(result_.skipped, unresolved, "annotations whose unaligned times could not be resolved");
+  report(result_.skipped, empty, "annotations of zero or negative duration");
+  report(result_.skipped, overlapping, "annotations overlapping an earlier one");
+  report(result_.skipped, invalid, "annotations with unusable text or times");
+  report(result_.adjusted, interpolated,
+         "annotations with unaligned boundaries, spread evenly between aligned ones");
+  if (!outside.empty()) {
+    std::string list;
+    for (const auto& label : outside)
+      list += (list.empty() ? "'" : ", '") + label + "'";
+    result_.adjusted.push_back("tier '" + tier.name +
+                               "': labels outside its vocabulary added to it: " + list);
+  }
+
+  auto added = result_.document.addTier(std::move(tier));
+  if (!added) return fail(element, added.error().message);
+  const auto& kept = result_.document.tier(*added).intervals;
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    imported_[keptIds[i]] = {*added, kept[i].startMs};
+  return true;
+}
+
+void EafParser::readNotes(const pugi::xml_node& element, const std::string& tierName) {
+  std::size_t orphans = 0;
+  for (const auto& annotation : element.children("ANNOTATION")) {
+    const auto ref = annotation.child("REF_ANNOTATION");
+    const auto target = imported_.find(ref.attribute("ANNOTATION_REF").value());
+    if (!ref || target == imported_.end()) {
+      ++orphans;
+      continue;
+    }
+    const auto [tierIndex, startMs] = target->second;
+    const auto index = result_.document.tier(tierIndex).intervalAt(startMs);
+    if (!index ||
+        !result_.document.setNote(tierIndex, *index, ref.child("ANNOTATION_VALUE").text().get()))
+      ++orphans;
+  }
+  if (orphans)
+    result_.skipped.push_back("note tier '" + tierName + "': " + std::to_string(orphans) +
+                              " notes of annotations not imported");
+}
+
+Result<AnnotationImport> EafParser::run() {
+  pugi::xml_document xml;
+  const auto parsed =
+      xml.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_auto);
+  if (!parsed)
+    return Error{file_, lineOf(parsed.offset),
+                 std::string("malformed XML: ") + parsed.description()};
+  const auto root = xml.document_element();
+  if (std::strcmp(root.name(), "ANNOTATION_DOCUMENT") != 0)
+    return Error{file_, lineOf(root.offset_debug()),
+                 std::string("expected ANNOTATION_DOCUMENT as the root element, found ") +
+                     (root ? root.name() : "nothing")};
+  const auto header = root.child("HEADER");
+  if (const auto units = header.attribute("TIME_UNITS");
+      units && std::strcmp(units.value(), "milliseconds") != 0)
+    return fail(header, std::string("expected TIME_UNITS=\"milliseconds\", found \"") +
+                            units.value() + "\"");
+  if (auto error = readTimeSlots(root)) return *error;
+  readTypes(root);
+  readVocabularies(root);
+
+  std::size_t tierCount = 0;
+  for (const auto& tier : root.children("TIER")) {
+    (void)tier;
+    if (++tierCount > kMaxTiers)
+      return fail(root, "more than " + std::to_string(kMaxTiers) + " tiers");
+  }
+  std::vector<pugi::xml_node> noteTiers;
+  for (const auto& tier : root.children("TIER")) {
+    auto read = readTier(tier);
+    if (!read) return read.error();
+    const std::string type = tier.attribute("LINGUISTIC_TYPE_REF").value();
+    if (!*read && type == "twh-note" && types_[type].constraint == "Symbolic_Association")
+      noteTiers.push_back(tier);
+  }
+  for (const auto& tier : noteTiers)
+    readNotes(tier, tier.attribute("TIER_ID").value());
+  return std::move(result_);
+}
+
+} // namespace
+
+Result<AnnotationImport> parseEaf(std::string_view text, const std::string& file) {
+  return EafParser(text, file).run();
+}
+
+Result<AnnotationImport> readEaf(const std::filesystem::path& file) {
+  auto text = readTextFile(file);
+  if (!text) return text.error();
+  return parseEaf(*text, file.string());
+}
+
+} // namespace twh

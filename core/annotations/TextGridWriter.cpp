@@ -1,0 +1,71 @@
+#include "core/annotations/TextFile.h"
+#include "core/annotations/TextGridFormat.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace twh {
+
+namespace {
+
+/// Milliseconds as exact decimal seconds: 1500 -> "1.5", 2000 -> "2", 1 -> "0.001".
+std::string seconds(std::int64_t ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%lld.%03lld", static_cast<long long>(ms / 1000),
+                static_cast<long long>(ms % 1000));
+  std::string out = text;
+  while (out.back() == '0')
+    out.pop_back();
+  if (out.back() == '.') out.pop_back();
+  return out;
+}
+
+/// A Praat string literal: double quotes doubled.
+std::string praatString(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    out += c;
+    if (c == '"') out += '"';
+  }
+  return out + "\"";
+}
+
+} // namespace
+
+std::string annotationsToTextGrid(const AnnotationDocument& document) {
+  std::int64_t endMs = 1;
+  for (const Tier& tier : document.tiers())
+    if (!tier.intervals.empty()) endMs = std::max(endMs, tier.intervals.back().endMs);
+  const std::string end = seconds(endMs);
+
+  std::string out =
+      "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0 \nxmax = " + end +
+      " \ntiers? <exists> \nsize = " + std::to_string(document.tiers().size()) + " \nitem []: \n";
+  for (std::size_t t = 0; t < document.tiers().size(); ++t) {
+    const Tier& tier = document.tiers()[t];
+    std::vector<Interval> tiled;
+    std::int64_t at = 0;
+    for (const Interval& interval : tier.intervals) {
+      if (interval.startMs > at) tiled.push_back(Interval{at, interval.startMs, {}, {}});
+      tiled.push_back(interval);
+      at = interval.endMs;
+    }
+    if (at < endMs) tiled.push_back(Interval{at, endMs, {}, {}});
+    out += "    item [" + std::to_string(t + 1) +
+           "]:\n        class = \"IntervalTier\" \n        name = " + praatString(tier.name) +
+           " \n        xmin = 0 \n        xmax = " + end +
+           " \n        intervals: size = " + std::to_string(tiled.size()) + " \n";
+    for (std::size_t i = 0; i < tiled.size(); ++i)
+      out += "        intervals [" + std::to_string(i + 1) +
+             "]:\n            xmin = " + seconds(tiled[i].startMs) +
+             " \n            xmax = " + seconds(tiled[i].endMs) +
+             " \n            text = " + praatString(tiled[i].label) + " \n";
+  }
+  return out;
+}
+
+Result<Done> writeTextGrid(const std::filesystem::path& file, const AnnotationDocument& document) {
+  return writeTextFileAtomically(file, annotationsToTextGrid(document));
+}
+
+} // namespace twh

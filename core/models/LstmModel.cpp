@@ -1,0 +1,65 @@
+#include "core/models/Architectures.h"
+#include "core/models/TorchModel.h"
+
+namespace twh {
+
+namespace {
+
+/// Two Linear+ReLU encoders, one LSTM layer, a Linear+ReLU decoder and a linear output.
+struct LstmNetImpl : torch::nn::Module {
+  LstmNetImpl(int inputs, int hidden, int recurrent, int outputs)
+      : encoder1(register_module("encoder1", torch::nn::Linear(inputs, hidden))),
+        encoder2(register_module("encoder2", torch::nn::Linear(hidden, hidden))),
+        lstm(register_module(
+            "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(hidden, recurrent).batch_first(true)))),
+        decoder(register_module("decoder", torch::nn::Linear(recurrent, hidden))),
+        out(register_module("out", torch::nn::Linear(hidden, outputs))) {}
+
+  /// x: batch x frames x inputs -> batch x frames x outputs, from a zero state.
+  torch::Tensor forward(torch::Tensor x) {
+    x = torch::relu(encoder2(torch::relu(encoder1(x))));
+    x = std::get<0>(lstm(x));
+    return out(torch::relu(decoder(x)));
+  }
+
+  torch::nn::Linear encoder1, encoder2;
+  torch::nn::LSTM lstm;
+  torch::nn::Linear decoder, out;
+};
+TORCH_MODULE(LstmNet);
+
+class LstmModel final : public TorchFingerModel {
+public:
+  LstmModel(const ModelSpec& spec, std::uint64_t seed)
+      : TorchFingerModel(spec),
+        net_((torch::manual_seed(seed),
+              LstmNet(spec.inputDim, spec.sizes.hidden, spec.sizes.recurrent, spec.outputDim))) {}
+
+  std::size_t historyFrames() const override { return 0; }
+
+  std::vector<float> synthesize(std::span<const float> inputs, std::size_t frames,
+                                std::uint64_t) override {
+    c10::InferenceMode guard;
+    net_->eval();
+    return toVector(net_->forward(takeTensor(inputs, frames)));
+  }
+
+protected:
+  torch::nn::Module& module() override { return *net_; }
+
+  std::array<torch::Tensor, 2> losses(const torch::Tensor& inputs, const torch::Tensor& targets,
+                                      bool) override {
+    return {torch::mse_loss(net_->forward(inputs), targets), torch::zeros({})};
+  }
+
+private:
+  LstmNet net_;
+};
+
+} // namespace
+
+std::unique_ptr<FingerModel> makeLstmModel(const ModelSpec& spec, std::uint64_t seed) {
+  return std::make_unique<LstmModel>(spec, seed);
+}
+
+} // namespace twh

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "core/Error.h"
+#include "core/features/FeatureTrack.h"
+#include "core/models/ModelFile.h"
+#include "core/motion/Motion.h"
+
+#include <cstdint>
+#include <string>
+
+namespace twh {
+
+/// The take with its finger rotation channels synthesized by the model: the pipeline's
+/// inputs (audio10: the take's features resampled to 10 fps, or null), normalised, one
+/// synthesize() pass, outputs de-normalised, decoded and written back at the take's rate
+/// (every other channel untouched). Refuses a skeleton that lacks a layout joint (`file`
+/// names the take).
+Result<Motion> synthesizeFingers(FingerSynthesizer& synthesizer, const Motion& take,
+                                 const FeatureTrack* audio10, std::uint64_t seed,
+                                 const std::string& file);
+
+} // namespace twh

@@ -1,0 +1,196 @@
+#include "render/CharacterMesh.h"
+
+#include "render/BodyParts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <numeric>
+#include <string>
+
+namespace twh::render {
+namespace {
+
+/// Distance from p to the segment [a, b].
+float segmentDistance(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
+  const glm::vec3 ab = b - a;
+  const float len2 = glm::dot(ab, ab);
+  const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+  return glm::length(p - (a + ab * t));
+}
+
+/// Which bones may pull on a vertex of each bone's pieces: the bone itself, the nearest
+/// ancestor that carries geometry and the nearest descendants that do. Axes are the
+/// bones' piece axes, against which distances are measured.
+struct BoneNeighbourhood {
+  std::vector<std::vector<std::pair<glm::vec3, glm::vec3>>> axes;
+  std::vector<std::vector<int>> candidates;
+};
+
+BoneNeighbourhood neighbourhood(const Skeleton& skeleton, const std::vector<SegmentShape>& shapes) {
+  const std::size_t n = skeleton.jointCount();
+  BoneNeighbourhood out;
+  out.axes.resize(n);
+  out.candidates.resize(n);
+  for (const SegmentShape& shape : shapes)
+    out.axes[std::size_t(shape.bone)].emplace_back(shape.start, shape.end);
+  auto carries = [&](int j) { return !out.axes[std::size_t(j)].empty(); };
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!carries(int(j))) continue;
+    std::vector<int>& list = out.candidates[j];
+    list.push_back(int(j));
+    int parent = skeleton.parents[j];
+    while (parent >= 0 && !carries(parent))
+      parent = skeleton.parents[std::size_t(parent)];
+    if (parent >= 0) list.push_back(parent);
+    std::vector<int> pending = skeleton.children(int(j));
+    while (!pending.empty()) {
+      const int c = pending.back();
+      pending.pop_back();
+      if (carries(c)) {
+        list.push_back(c);
+        continue;
+      }
+      for (int grandchild : skeleton.children(c))
+        pending.push_back(grandchild);
+    }
+  }
+  return out;
+}
+
+/// Weights 1 / d^4 over the candidate bones (d the distance to the bone's axes, at least
+/// `minDistance`), the four largest kept and normalised.
+void skinWeights(SkinnedVertex& vertex, int bone, const BoneNeighbourhood& hood,
+                 float minDistance) {
+  std::vector<std::pair<float, int>> scored;
+  for (int candidate : hood.candidates[std::size_t(bone)]) {
+    float d = 1e30f;
+    for (const auto& [a, b] : hood.axes[std::size_t(candidate)])
+      d = std::min(d, segmentDistance(vertex.position, a, b));
+    d = std::max(d, minDistance);
+    scored.emplace_back(1.0f / (d * d * d * d), candidate);
+  }
+  std::sort(scored.begin(), scored.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first; });
+  scored.resize(std::min<std::size_t>(scored.size(), 4));
+  float total = 0.0f;
+  for (const auto& entry : scored)
+    total += entry.first;
+  for (std::size_t k = 0; k < 4; ++k) {
+    vertex.bones[k] = k < scored.size() ? std::uint8_t(scored[k].second) : std::uint8_t(bone);
+    vertex.weights[k] = k < scored.size() ? scored[k].first / total : 0.0f;
+  }
+}
+
+/// Tessellates shapes into the mesh; `smooth` blends weights between neighbouring bones,
+/// otherwise each piece follows its own bone rigidly.
+IndexRange appendShapes(const std::vector<SegmentShape>& shapes, bool smooth,
+                        const BoneNeighbourhood& hood, float minDistance,
+                        std::vector<SkinnedVertex>& vertices, std::vector<std::uint32_t>& indices) {
+  IndexRange range{std::uint32_t(indices.size()), 0};
+  std::vector<glm::vec3> positions, normals;
+  std::vector<unsigned> local;
+  for (const SegmentShape& shape : shapes) {
+    positions.clear();
+    normals.clear();
+    local.clear();
+    tessellateSegment(shape, positions, normals, local);
+    const auto base = std::uint32_t(vertices.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      SkinnedVertex vertex;
+      vertex.position = positions[i];
+      vertex.normal = normals[i];
+      if (smooth) {
+        skinWeights(vertex, shape.bone, hood, minDistance);
+      } else {
+        vertex.bones = {std::uint8_t(shape.bone), 0, 0, 0};
+        vertex.weights = {1.0f, 0.0f, 0.0f, 0.0f};
+      }
+      vertices.push_back(vertex);
+    }
+    for (unsigned index : local)
+      indices.push_back(base + index);
+  }
+  range.count = std::uint32_t(indices.size()) - range.first;
+  return range;
+}
+
+Landmarks findLandmarks(const Skeleton& skeleton, const BodyFrame& frame,
+                        const BindPositions& bind) {
+  Landmarks landmarks;
+  std::vector<BodyPart> parts;
+  for (const std::string& name : skeleton.names)
+    parts.push_back(classifyJoint(name));
+  const auto hips = std::find(parts.begin(), parts.end(), BodyPart::Hips);
+  landmarks.hips = hips == parts.end() ? 0 : int(hips - parts.begin());
+  for (std::size_t j = 0; j < parts.size(); ++j) {
+    if (parts[j] != BodyPart::Hand) continue;
+    const bool left =
+        glm::dot(bind.joints[j] - bind.joints[std::size_t(landmarks.hips)], frame.left) >= 0.0f;
+    std::vector<int>& hand = left ? landmarks.leftHand : landmarks.rightHand;
+    if (!hand.empty()) continue;
+    std::vector<int> pending{int(j)};
+    while (!pending.empty()) {
+      const int k = pending.back();
+      pending.pop_back();
+      hand.push_back(k);
+      for (int c : skeleton.children(k))
+        if (isFinger(parts[std::size_t(c)])) pending.push_back(c);
+    }
+  }
+  return landmarks;
+}
+
+} // namespace
+
+Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton& skeleton) {
+  if (skeleton.jointCount() == 0) return Error{"", 0, "the skeleton has no joints"};
+  if (skeleton.jointCount() > kMaxBones)
+    return Error{"", 0,
+                 "the skeleton has " + std::to_string(skeleton.jointCount()) +
+                     " joints; the renderer draws at most " + std::to_string(kMaxBones)};
+  auto mesh = std::make_shared<CharacterMesh>();
+  mesh->bind_ = bindPositions(skeleton);
+  mesh->frame_ = bodyFrame(skeleton, mesh->bind_);
+  mesh->landmarks_ = findLandmarks(skeleton, mesh->frame_, mesh->bind_);
+  for (const glm::vec3& p : mesh->bind_.joints)
+    mesh->inverseBind_.push_back(glm::translate(glm::dmat4(1.0), -glm::dvec3(p)));
+
+  const std::vector<SegmentShape> body = bodyShapes(skeleton, mesh->bind_, mesh->frame_);
+  std::vector<SegmentShape> trunk, left, right;
+  for (const SegmentShape& shape : body) {
+    (shape.hand == HandSide::Left    ? left
+     : shape.hand == HandSide::Right ? right
+                                     : trunk)
+        .push_back(shape);
+    if (shape.hand == HandSide::None)
+      mesh->shadowCapsules_.push_back({shape.bone, shape.start, shape.end,
+                                       0.25f * (shape.startRadius.x + shape.startRadius.y +
+                                                shape.endRadius.x + shape.endRadius.y)});
+  }
+  const BoneNeighbourhood hood = neighbourhood(skeleton, body);
+  const float minDistance = 0.05f * mesh->frame_.unit;
+  auto& vertices = mesh->vertices_;
+  auto& indices = mesh->indices_;
+  const IndexRange trunkRange = appendShapes(trunk, true, hood, minDistance, vertices, indices);
+  mesh->leftHand_ = appendShapes(left, true, hood, minDistance, vertices, indices);
+  mesh->rightHand_ = appendShapes(right, true, hood, minDistance, vertices, indices);
+  mesh->body_ = {trunkRange.first,
+                 trunkRange.count + mesh->leftHand_.count + mesh->rightHand_.count};
+  mesh->skeleton_ = appendShapes(skeletonShapes(skeleton, mesh->bind_, mesh->frame_), false, hood,
+                                 minDistance, vertices, indices);
+  return std::shared_ptr<const CharacterMesh>(std::move(mesh));
+}
+
+bool CharacterMesh::skinMatrices(std::span<const Transform> pose, std::span<glm::mat4> out) const {
+  if (pose.size() != inverseBind_.size() || out.size() != inverseBind_.size()) return false;
+  for (std::size_t j = 0; j < pose.size(); ++j) {
+    const glm::dmat4 world =
+        glm::translate(glm::dmat4(1.0), pose[j].translation) * glm::mat4_cast(pose[j].rotation);
+    out[j] = glm::mat4(world * inverseBind_[j]);
+  }
+  return true;
+}
+
+} // namespace twh::render

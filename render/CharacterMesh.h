@@ -1,0 +1,93 @@
+#pragma once
+
+#include "core/Error.h"
+#include "core/motion/Skeleton.h"
+#include "core/motion/Transform.h"
+#include "render/BodyShapes.h"
+
+#include <array>
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace twh::render {
+
+/// A vertex of a skinned mesh: bind-pose position and normal, up to four bones with
+/// weights that sum to 1 (linear-blend skinning).
+struct SkinnedVertex {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+  std::array<std::uint8_t, 4> bones{};
+  std::array<float, 4> weights{};
+};
+
+/// A run of triangles in CharacterMesh::indices.
+struct IndexRange {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+};
+
+/// A body piece seen from above, for the floor's contact shadow: a capsule from a to b
+/// (bind pose) of the given radius, carried by `bone`.
+struct ShadowCapsule {
+  int bone = -1;
+  glm::vec3 a{0.0f};
+  glm::vec3 b{0.0f};
+  float radius = 1.0f;
+};
+
+/// Joints the cameras frame: the hips (or the first joint) and each hand's wrist with
+/// all its fingers (empty when the skeleton has no such hand).
+struct Landmarks {
+  int hips = 0;
+  std::vector<int> leftHand;
+  std::vector<int> rightHand;
+};
+
+/// The drawable character of one skeleton, generated at load time with no asset: a body
+/// (pelvis, torso, head, limbs, palms and every finger segment) whose vertices are skinned
+/// smoothly to the nearby bones, and a bones-and-joints skeleton, both in one vertex array.
+/// The bind pose is the OFFSET pose (all rotations zero); a pose's skin matrices are
+/// world(pose) * inverse(world(bind)). Immutable once built; shared between scenes.
+class CharacterMesh {
+public:
+  /// Largest skeleton the GPU skinning accepts (a 16 KB uniform block of matrices).
+  static constexpr std::size_t kMaxBones = 256;
+
+  /// Builds the meshes; refuses an empty skeleton or one with more than kMaxBones joints.
+  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton);
+
+  const std::vector<SkinnedVertex>& vertices() const { return vertices_; }
+  const std::vector<std::uint32_t>& indices() const { return indices_; }
+  /// The whole body; leftHand and rightHand are sub-ranges of it (palm and fingers).
+  IndexRange body() const { return body_; }
+  IndexRange leftHand() const { return leftHand_; }
+  IndexRange rightHand() const { return rightHand_; }
+  /// Bones and joint balls.
+  IndexRange skeleton() const { return skeleton_; }
+  const std::vector<ShadowCapsule>& shadowCapsules() const { return shadowCapsules_; }
+  const BodyFrame& frame() const { return frame_; }
+  const Landmarks& landmarks() const { return landmarks_; }
+  std::size_t jointCount() const { return inverseBind_.size(); }
+  /// Bind-pose world position of each joint.
+  const std::vector<glm::vec3>& bindJoints() const { return bind_.joints; }
+
+  /// Skin matrices for a pose of world transforms (jointCount() of each); `out` must hold
+  /// jointCount() matrices. Returns false, writing nothing, when the sizes disagree.
+  bool skinMatrices(std::span<const Transform> pose, std::span<glm::mat4> out) const;
+
+private:
+  std::vector<SkinnedVertex> vertices_;
+  std::vector<std::uint32_t> indices_;
+  IndexRange body_, leftHand_, rightHand_, skeleton_;
+  std::vector<ShadowCapsule> shadowCapsules_;
+  std::vector<glm::dmat4> inverseBind_;
+  BindPositions bind_;
+  BodyFrame frame_;
+  Landmarks landmarks_;
+};
+
+} // namespace twh::render

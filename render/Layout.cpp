@@ -1,0 +1,31 @@
+#include "render/Layout.h"
+
+#include <algorithm>
+
+namespace twh::render {
+
+std::optional<Layout> parseLayout(std::string_view name) {
+  if (name == "single") return Layout::Single;
+  if (name == "side") return Layout::SideBySide;
+  if (name == "grid") return Layout::Grid;
+  return std::nullopt;
+}
+
+int paneCount(Layout layout) {
+  return layout == Layout::Single ? 1 : layout == Layout::SideBySide ? 2 : 4;
+}
+
+std::vector<Pane> layoutPanes(Layout layout, int width, int height, int gap) {
+  const int columns = layout == Layout::Single ? 1 : 2;
+  const int rows = layout == Layout::Grid ? 2 : 1;
+  const int paneWidth = std::max(1, (width - gap * (columns - 1)) / columns);
+  const int paneHeight = std::max(1, (height - gap * (rows - 1)) / rows);
+  std::vector<Pane> panes;
+  for (int row = 0; row < rows; ++row)
+    for (int column = 0; column < columns; ++column)
+      panes.push_back(
+          {column * (paneWidth + gap), row * (paneHeight + gap), paneWidth, paneHeight});
+  return panes;
+}
+
+} // namespace twh::render

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "core/Error.h"
+#include "render/Layout.h"
+#include "render/Scene.h"
+
+#include <QImage>
+#include <memory>
+#include <span>
+#include <string>
+
+class QOffscreenSurface;
+class QOpenGLContext;
+class QOpenGLFramebufferObject;
+
+namespace twh::render {
+
+class SceneRenderer;
+
+/// Renders scenes to images with its own OpenGL 3.3 core context and a multisampled
+/// framebuffer (resolved by a blit), through the same SceneRenderer a widget uses: the
+/// path of `twh render`, video export and the tests. Needs a QGuiApplication (and so an X
+/// display; see HeadlessDisplay). Framebuffers follow the requested size.
+class OffscreenRenderer {
+public:
+  /// Creates the context; `samples` is the MSAA sample count (0 or 1 turns it off,
+  /// clamped to 16). Fails with a message when no 3.3 core context can be made.
+  static Result<std::unique_ptr<OffscreenRenderer>> create(int samples = 4);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Draws each view of the scene into its pane of the layout, then the labels and the
+  /// ghost legend. Needs exactly paneCount(layout) views and a size from 16 to 8192.
+  Result<QImage> render(const Scene& scene, Layout layout, std::span<const SceneView> views,
+                        int width, int height);
+
+  /// "vendor, renderer, version" of the context, for reports.
+  std::string description() const;
+
+private:
+  OffscreenRenderer();
+  Result<Done> ensureFramebuffers(int width, int height);
+
+  int samples_ = 4;
+  std::unique_ptr<QOpenGLContext> context_;
+  std::unique_ptr<QOffscreenSurface> surface_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  std::unique_ptr<QOpenGLFramebufferObject> multisampled_;
+  std::unique_ptr<QOpenGLFramebufferObject> resolved_;
+  std::string description_;
+};
+
+} // namespace twh::render

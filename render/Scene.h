@@ -1,0 +1,49 @@
+#pragma once
+
+#include "core/motion/Transform.h"
+#include "render/Camera.h"
+#include "render/CharacterMesh.h"
+
+#include <glm/vec3.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace twh::render {
+
+/// How characters are drawn: the skinned body, bones and joints, or the skeleton seen
+/// through a translucent body.
+enum class DrawMode { Mesh, Skeleton, Both };
+
+/// Another pose of a character whose hands alone are drawn, translucent, over the
+/// character: the fingers a model synthesised, beside the captured ones.
+struct GhostHands {
+  std::vector<Transform> pose;        ///< world transforms, one per joint
+  glm::vec3 colour{0.9f, 0.2f, 0.7f}; ///< sRGB, 0 to 1
+  std::string label;                  ///< shown in the legend
+};
+
+/// One posed character.
+struct SceneCharacter {
+  std::shared_ptr<const CharacterMesh> mesh;
+  std::vector<Transform> pose;           ///< world transforms, one per joint
+  glm::vec3 colour{0.80f, 0.69f, 0.60f}; ///< sRGB body colour
+  std::vector<GhostHands> ghosts;
+};
+
+/// Everything a frame shows, independent of camera and layout. Characters whose pose
+/// does not match their mesh's joint count are not drawn.
+struct Scene {
+  std::vector<SceneCharacter> characters;
+  DrawMode mode = DrawMode::Mesh;
+  bool floor = true;
+  bool ghosts = true;
+};
+
+/// One pane of a layout: what camera it looks through and the label it carries.
+struct SceneView {
+  Camera camera;
+  std::string label;
+};
+
+} // namespace twh::render

@@ -1,0 +1,306 @@
+#include "render/SceneRenderer.h"
+
+#include "render/ShaderSources.h"
+
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace twh::render {
+namespace {
+
+constexpr int kMaxShadowCapsules = 96; // floor.frag's kMaxCapsules
+constexpr float kGhostAlpha = 0.55f;
+constexpr float kXrayAlpha = 0.30f;
+
+glm::vec3 linear(glm::vec3 srgb) {
+  return glm::pow(glm::clamp(srgb, 0.0f, 1.0f), glm::vec3(2.2f));
+}
+
+Result<std::unique_ptr<QOpenGLShaderProgram>> buildProgram(const char* name, const char* vertex,
+                                                           const char* fragment) {
+  auto program = std::make_unique<QOpenGLShaderProgram>();
+  if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) ||
+      !program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) || !program->link())
+    return Error{name, 0, "shader program failed: " + program->log().toStdString()};
+  return program;
+}
+
+bool drawable(const SceneCharacter& character) {
+  return character.mesh && character.pose.size() == character.mesh->jointCount();
+}
+
+} // namespace
+
+struct SceneRenderer::GpuMesh {
+  const CharacterMesh* key = nullptr;
+  std::weak_ptr<const CharacterMesh> owner;
+  unsigned vao = 0, vertexBuffer = 0, indexBuffer = 0;
+};
+
+SceneRenderer::SceneRenderer() = default;
+SceneRenderer::~SceneRenderer() = default;
+
+Result<Done> SceneRenderer::initialize() {
+  QOpenGLContext* context = QOpenGLContext::currentContext();
+  if (!context) return Error{"", 0, "no current OpenGL context"};
+  if (context->format().version() < qMakePair(3, 3))
+    return Error{"", 0,
+                 "OpenGL 3.3 or newer is needed; the context offers " +
+                     std::to_string(context->format().majorVersion()) + "." +
+                     std::to_string(context->format().minorVersion())};
+  auto surface =
+      buildProgram("skinned.vert + surface.frag", shaders::kSkinnedVert, shaders::kSurfaceFrag);
+  if (!surface) return surface.error();
+  auto floor = buildProgram("floor.vert + floor.frag", shaders::kFloorVert, shaders::kFloorFrag);
+  if (!floor) return floor.error();
+  auto background = buildProgram("background.vert + background.frag", shaders::kBackgroundVert,
+                                 shaders::kBackgroundFrag);
+  if (!background) return background.error();
+  gl_ = context->extraFunctions();
+  surface_ = std::move(surface.value());
+  floor_ = std::move(floor.value());
+  background_ = std::move(background.value());
+  const unsigned block = gl_->glGetUniformBlockIndex(surface_->programId(), "Bones");
+  gl_->glUniformBlockBinding(surface_->programId(), block, 0);
+  gl_->glGenBuffers(1, &bonesBuffer_);
+  gl_->glBindBuffer(GL_UNIFORM_BUFFER, bonesBuffer_);
+  gl_->glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(CharacterMesh::kMaxBones * sizeof(glm::mat4)),
+                    nullptr, GL_DYNAMIC_DRAW);
+  gl_->glBindBuffer(GL_UNIFORM_BUFFER, 0);
+  gl_->glGenVertexArrays(1, &emptyVao_);
+  return Done{};
+}
+
+void SceneRenderer::release() {
+  if (!gl_) return;
+  for (const auto& mesh : meshes_) {
+    gl_->glDeleteVertexArrays(1, &mesh->vao);
+    gl_->glDeleteBuffers(1, &mesh->vertexBuffer);
+    gl_->glDeleteBuffers(1, &mesh->indexBuffer);
+  }
+  meshes_.clear();
+  gl_->glDeleteBuffers(1, &bonesBuffer_);
+  gl_->glDeleteVertexArrays(1, &emptyVao_);
+  bonesBuffer_ = emptyVao_ = 0;
+  surface_.reset();
+  floor_.reset();
+  background_.reset();
+  gl_ = nullptr;
+}
+
+SceneRenderer::GpuMesh* SceneRenderer::upload(const std::shared_ptr<const CharacterMesh>& mesh) {
+  for (auto it = meshes_.begin(); it != meshes_.end();) {
+    if ((*it)->owner.expired()) {
+      gl_->glDeleteVertexArrays(1, &(*it)->vao);
+      gl_->glDeleteBuffers(1, &(*it)->vertexBuffer);
+      gl_->glDeleteBuffers(1, &(*it)->indexBuffer);
+      it = meshes_.erase(it);
+    } else if ((*it)->key == mesh.get()) {
+      return it->get();
+    } else {
+      ++it;
+    }
+  }
+  auto gpu = std::make_unique<GpuMesh>();
+  gpu->key = mesh.get();
+  gpu->owner = mesh;
+  gl_->glGenVertexArrays(1, &gpu->vao);
+  gl_->glBindVertexArray(gpu->vao);
+  gl_->glGenBuffers(1, &gpu->vertexBuffer);
+  gl_->glBindBuffer(GL_ARRAY_BUFFER, gpu->vertexBuffer);
+  gl_->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh->vertices().size() * sizeof(SkinnedVertex)),
+                    mesh->vertices().data(), GL_STATIC_DRAW);
+  gl_->glGenBuffers(1, &gpu->indexBuffer);
+  gl_->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu->indexBuffer);
+  gl_->glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                    GLsizeiptr(mesh->indices().size() * sizeof(std::uint32_t)),
+                    mesh->indices().data(), GL_STATIC_DRAW);
+  const auto stride = GLsizei(sizeof(SkinnedVertex));
+  auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+  gl_->glEnableVertexAttribArray(0);
+  gl_->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                             offset(offsetof(SkinnedVertex, position)));
+  gl_->glEnableVertexAttribArray(1);
+  gl_->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                             offset(offsetof(SkinnedVertex, normal)));
+  gl_->glEnableVertexAttribArray(2);
+  gl_->glVertexAttribIPointer(2, 4, GL_UNSIGNED_BYTE, stride,
+                              offset(offsetof(SkinnedVertex, bones)));
+  gl_->glEnableVertexAttribArray(3);
+  gl_->glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, stride,
+                             offset(offsetof(SkinnedVertex, weights)));
+  gl_->glBindVertexArray(0);
+  meshes_.push_back(std::move(gpu));
+  return meshes_.back().get();
+}
+
+void SceneRenderer::drawFloor(const Scene& scene, const std::vector<std::vector<glm::mat4>>& skins,
+                              const glm::mat4& viewProjection) {
+  std::vector<glm::vec4> ends, starts;
+  glm::vec3 centre{0.0f};
+  float unit = 1.0f, floorHeight = 0.0f;
+  int count = 0;
+  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
+    const SceneCharacter& character = scene.characters[c];
+    if (!drawable(character)) continue;
+    const CharacterMesh& mesh = *character.mesh;
+    if (count++ == 0) unit = mesh.frame().unit, floorHeight = mesh.frame().floor;
+    centre += glm::vec3(character.pose[std::size_t(mesh.landmarks().hips)].translation);
+    for (const ShadowCapsule& capsule : mesh.shadowCapsules()) {
+      if (int(starts.size()) == kMaxShadowCapsules) break;
+      const glm::mat4& skin = skins[c][std::size_t(capsule.bone)];
+      starts.emplace_back(glm::vec3(skin * glm::vec4(capsule.a, 1.0f)), capsule.radius);
+      ends.emplace_back(glm::vec3(skin * glm::vec4(capsule.b, 1.0f)), 0.0f);
+    }
+  }
+  if (count) centre /= float(count);
+  centre.y = floorHeight;
+  floor_->bind();
+  floor_->setUniformValue("uViewProjection",
+                          QMatrix4x4(glm::value_ptr(glm::transpose(viewProjection))));
+  floor_->setUniformValue("uCentre", centre.x, centre.y, centre.z);
+  floor_->setUniformValue("uHalfSize", 450.0f * unit);
+  floor_->setUniformValue("uUnit", unit);
+  const glm::vec3 floorColour = linear({0.78f, 0.78f, 0.77f}),
+                  lineColour = linear({0.60f, 0.61f, 0.62f});
+  floor_->setUniformValue("uFloorColour", floorColour.x, floorColour.y, floorColour.z);
+  floor_->setUniformValue("uLineColour", lineColour.x, lineColour.y, lineColour.z);
+  floor_->setUniformValue("uCapsuleCount", int(starts.size()));
+  if (!starts.empty()) {
+    gl_->glUniform4fv(floor_->uniformLocation("uCapsuleA"), GLsizei(starts.size()),
+                      glm::value_ptr(starts[0]));
+    gl_->glUniform4fv(floor_->uniformLocation("uCapsuleB"), GLsizei(ends.size()),
+                      glm::value_ptr(ends[0]));
+  }
+  gl_->glEnable(GL_BLEND);
+  gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl_->glDisable(GL_CULL_FACE);
+  gl_->glBindVertexArray(emptyVao_);
+  gl_->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+  gl_->glDisable(GL_BLEND);
+}
+
+void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewport& viewport) {
+  if (!gl_) return;
+  gl_->glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  gl_->glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
+  gl_->glEnable(GL_SCISSOR_TEST);
+  gl_->glDepthMask(GL_TRUE);
+  gl_->glClear(GL_DEPTH_BUFFER_BIT);
+
+  gl_->glDisable(GL_DEPTH_TEST);
+  background_->bind();
+  background_->setUniformValue("uTop", 0.86f, 0.87f, 0.89f);
+  background_->setUniformValue("uBottom", 0.64f, 0.65f, 0.67f);
+  gl_->glBindVertexArray(emptyVao_);
+  gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
+  gl_->glEnable(GL_DEPTH_TEST);
+  gl_->glDepthFunc(GL_LEQUAL);
+
+  const glm::mat4 viewProjection =
+      camera.projection(float(viewport.width) / float(viewport.height)) * camera.view();
+  std::vector<std::vector<glm::mat4>> skins(scene.characters.size());
+  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
+    const SceneCharacter& character = scene.characters[c];
+    if (!drawable(character)) continue;
+    skins[c].resize(character.mesh->jointCount());
+    character.mesh->skinMatrices(character.pose, skins[c]);
+  }
+  if (scene.floor) drawFloor(scene, skins, viewProjection);
+
+  // Lights follow the camera so that any view shows the form: key from above left of the
+  // eye, fill from the right.
+  const glm::mat4 view = camera.view();
+  const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
+  const glm::vec3 toEye = glm::normalize(camera.position() - camera.target);
+  const glm::vec3 key = glm::normalize(toEye * 0.7f - right * 0.55f + glm::vec3(0, 0.9f, 0));
+  const glm::vec3 fill = glm::normalize(toEye * 0.5f + right * 0.8f - glm::vec3(0, 0.1f, 0));
+  const glm::vec3 eye = camera.position();
+  surface_->bind();
+  surface_->setUniformValue("uViewProjection",
+                            QMatrix4x4(glm::value_ptr(glm::transpose(viewProjection))));
+  surface_->setUniformValue("uEye", eye.x, eye.y, eye.z);
+  surface_->setUniformValue("uKeyDirection", key.x, key.y, key.z);
+  surface_->setUniformValue("uFillDirection", fill.x, fill.y, fill.z);
+  gl_->glBindBufferBase(GL_UNIFORM_BUFFER, 0, bonesBuffer_);
+  gl_->glEnable(GL_CULL_FACE);
+  gl_->glCullFace(GL_BACK);
+
+  auto setSkin = [&](const std::vector<glm::mat4>& skin) {
+    gl_->glBindBuffer(GL_UNIFORM_BUFFER, bonesBuffer_);
+    gl_->glBufferSubData(GL_UNIFORM_BUFFER, 0, GLsizeiptr(skin.size() * sizeof(glm::mat4)),
+                         skin.data());
+  };
+  auto setColour = [&](glm::vec3 srgb, float alpha) {
+    const glm::vec3 c = linear(srgb);
+    surface_->setUniformValue("uColour", c.x, c.y, c.z, alpha);
+  };
+  auto drawRange = [&](IndexRange range) {
+    gl_->glDrawElements(
+        GL_TRIANGLES, GLsizei(range.count), GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(std::size_t(range.first) * sizeof(std::uint32_t)));
+  };
+  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
+    const SceneCharacter& character = scene.characters[c];
+    if (!drawable(character)) continue;
+    const GpuMesh* gpu = upload(character.mesh);
+    const CharacterMesh& mesh = *character.mesh;
+    gl_->glBindVertexArray(gpu->vao);
+    setSkin(skins[c]);
+    surface_->setUniformValue("uInflate", 0.0f);
+    surface_->setUniformValue("uFloor", mesh.frame().floor);
+    surface_->setUniformValue("uUnit", mesh.frame().unit);
+    if (scene.mode != DrawMode::Mesh) {
+      setColour({0.93f, 0.55f, 0.18f}, 1.0f);
+      drawRange(mesh.skeleton());
+    }
+    if (scene.mode == DrawMode::Mesh) {
+      setColour(character.colour, 1.0f);
+      drawRange(mesh.body());
+    } else if (scene.mode == DrawMode::Both) {
+      gl_->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      drawRange(mesh.body());
+      gl_->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl_->glEnable(GL_BLEND);
+      gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      gl_->glDepthMask(GL_FALSE);
+      setColour(character.colour, kXrayAlpha);
+      drawRange(mesh.body());
+      gl_->glDepthMask(GL_TRUE);
+      gl_->glDisable(GL_BLEND);
+    }
+  }
+  if (scene.ghosts) {
+    gl_->glEnable(GL_BLEND);
+    gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    gl_->glDepthMask(GL_FALSE);
+    for (const SceneCharacter& character : scene.characters) {
+      if (!drawable(character)) continue;
+      const GpuMesh* gpu = upload(character.mesh);
+      const CharacterMesh& mesh = *character.mesh;
+      gl_->glBindVertexArray(gpu->vao);
+      surface_->setUniformValue("uInflate", 0.15f * mesh.frame().unit);
+      std::vector<glm::mat4> skin(mesh.jointCount());
+      for (const GhostHands& ghost : character.ghosts) {
+        if (!mesh.skinMatrices(ghost.pose, skin)) continue;
+        setSkin(skin);
+        setColour(ghost.colour, kGhostAlpha);
+        drawRange(mesh.leftHand());
+        drawRange(mesh.rightHand());
+      }
+    }
+    gl_->glDepthMask(GL_TRUE);
+    gl_->glDisable(GL_BLEND);
+  }
+  gl_->glBindVertexArray(0);
+  gl_->glDisable(GL_CULL_FACE);
+  gl_->glDisable(GL_SCISSOR_TEST);
+}
+
+} // namespace twh::render

@@ -1,0 +1,22 @@
+# Writes OUTPUT, a C++ source defining twh::render::shaders::k<Name> (the GLSL text of each
+# file in SHADERS, named after the file: skinned.vert -> kSkinnedVert).
+# Run as: cmake -DOUTPUT=... -DSHADERS="a;b" -P EmbedShaders.cmake
+set(source "// Generated from resources/shaders by render/cmake/EmbedShaders.cmake.\n")
+string(APPEND source "#include \"render/ShaderSources.h\"\n\nnamespace twh::render::shaders {\n")
+foreach(shader IN LISTS SHADERS)
+  get_filename_component(stem "${shader}" NAME_WE)
+  get_filename_component(extension "${shader}" LAST_EXT)
+  string(SUBSTRING "${extension}" 1 -1 extension)
+  string(SUBSTRING "${stem}" 0 1 first)
+  string(TOUPPER "${first}" first)
+  string(SUBSTRING "${stem}" 1 -1 rest)
+  string(SUBSTRING "${extension}" 0 1 extFirst)
+  string(TOUPPER "${extFirst}" extFirst)
+  string(SUBSTRING "${extension}" 1 -1 extRest)
+  file(READ "${shader}" text)
+  string(APPEND source "const char* const k${first}${rest}${extFirst}${extRest} = R\"glsl(${text})glsl\";\n")
+endforeach()
+string(APPEND source "} // namespace twh::render::shaders\n")
+file(WRITE "${OUTPUT}.tmp" "${source}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")

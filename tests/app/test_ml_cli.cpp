@@ -1,0 +1,118 @@
+#include "core/motion/BvhReader.h"
+#include "core/motion/FingerDetection.h"
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs build/bin/twh (which forwards the model commands to twh-ml) and captures both streams.
+Run runTwh(const std::string& args) {
+  const fs::path errFile =
+      fs::temp_directory_path() / ("twh-ml-cli-err-" + std::to_string(::getpid()));
+  const std::string command = std::string(TWH_BIN_DIR) + "/twh " + args + " 2>" + errFile.string();
+  Run run;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::array<char, 65536> buffer{};
+  while (std::size_t got = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    run.out.append(buffer.data(), got);
+  const int raw = ::pclose(pipe);
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream err(errFile);
+  run.err.assign(std::istreambuf_iterator<char>(err), {});
+  fs::remove(errFile);
+  return run;
+}
+
+struct Folder {
+  fs::path path = fs::temp_directory_path() / ("twh-ml-cli-" + std::to_string(::getpid()));
+  Folder() {
+    fs::remove_all(path);
+    REQUIRE(
+        runTwh("demo " + (path / "takes").string() + " --seconds 12 --takes 3 --seed 3").status ==
+        0);
+  }
+  ~Folder() { fs::remove_all(path); }
+};
+
+const fs::path& folder() {
+  static const Folder f;
+  return f.path;
+}
+
+} // namespace
+
+TEST_CASE("twh model --arch gives the parameter count of a preset") {
+  const Run run = runTwh("model --arch tcn --preset paper --json");
+  REQUIRE(run.status == 0);
+  const auto json = nlohmann::json::parse(run.out);
+  CHECK(json["parameters"] == 29480136);
+  CHECK(json["architecture"] == "tcn");
+  CHECK(runTwh("model --arch gru").status == 2);
+}
+
+TEST_CASE("twh train, model and synth work end to end on demo takes") {
+  const fs::path model = folder() / "lstm.twhm";
+  const Run train = runTwh("train --arch lstm --data " + (folder() / "takes").string() + " --out " +
+                           model.string() + " --epochs 3 --seed 2 --threads 1");
+  INFO(train.err);
+  REQUIRE(train.status == 0);
+  CHECK(train.err.find("epoch 3/3") != std::string::npos);
+  const Run info = runTwh("model " + model.string() + " --json");
+  REQUIRE(info.status == 0);
+  const auto json = nlohmann::json::parse(info.out);
+  CHECK(json["architecture"] == "lstm");
+  CHECK(json["training"]["epochs"] == 3);
+  CHECK(json["training"]["takes_train"] == 2);
+
+  const fs::path take = folder() / "takes" / "take1_hasFingers_deep101_scale_local.bvh";
+  const fs::path out = folder() / "synth.bvh";
+  const Run synth =
+      runTwh("synth --model " + model.string() + " --bvh " + take.string() + " --wav " +
+             (folder() / "takes" / "take1_deep101.wav").string() + " --out " + out.string());
+  INFO(synth.err);
+  REQUIRE(synth.status == 0);
+  auto before = twh::readBvh(take);
+  auto after = twh::readBvh(out);
+  REQUIRE(before.ok());
+  REQUIRE(after.ok());
+  const twh::Motion& a = before->motion;
+  const twh::Motion& b = after->motion;
+  REQUIRE(a.values.size() == b.values.size());
+  std::vector<bool> finger(a.skeleton.channelCount, false);
+  const auto joints = twh::findTwhFingerJoints(a.skeleton);
+  for (const auto& hand : {joints.left, joints.right})
+    for (int j : hand)
+      for (auto index : a.skeleton.sampling[std::size_t(j)].rotationIndex)
+        finger[std::size_t(index)] = true;
+  std::size_t otherChanged = 0, fingerChanged = 0;
+  for (std::size_t i = 0; i < a.values.size(); ++i)
+    (finger[i % a.skeleton.channelCount] ? fingerChanged : otherChanged) +=
+        a.values[i] != b.values[i];
+  CHECK(otherChanged == 0);
+  CHECK(fingerChanged > 0);
+}
+
+TEST_CASE("twh synth refuses a file that is not a model") {
+  const fs::path bogus = folder() / "bogus.twhm";
+  std::ofstream(bogus) << "PK\x03\x04 not a model";
+  const Run run = runTwh("synth --model " + bogus.string() + " --bvh x.bvh --out y.bvh");
+  CHECK(run.status == 2);
+  CHECK(run.err.find("not a TWH model file (bad magic)") != std::string::npos);
+  CHECK(runTwh("train --data " + folder().string()).status == 2);
+}

@@ -1,0 +1,92 @@
+#include "AnnotationSamples.h"
+#include "core/annotations/AnnotationJson.h"
+
+#include <catch2/catch.hpp>
+#include <csignal>
+#include <fstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace twh;
+namespace fs = std::filesystem;
+
+TEST_CASE("the sidecar round trip is exact, in memory and through the file") {
+  const AnnotationDocument document = test::richDocument();
+  const std::string text = annotationsToJson(document);
+  CHECK_THAT(text, Catch::StartsWith(
+                       "{\n  \"format\": \"twh-annotations\",\n  \"version\": 1,\n  \"tiers\": ["));
+  auto parsed = parseAnnotationsJson(text, "mem.json");
+  REQUIRE(parsed);
+  CHECK(*parsed == document);
+  CHECK(annotationsToJson(*parsed) == text);
+
+  test::ScratchDir dir;
+  const fs::path file = annotationSidecarPath(dir / "take1_hasFingers_deep101_scale_local.bvh");
+  CHECK(file.filename() == "take1_hasFingers_deep101_scale_local.annotations.json");
+  REQUIRE(writeAnnotationsJson(file, document));
+  auto read = readAnnotationsJson(file);
+  REQUIRE(read);
+  CHECK(*read == document);
+}
+
+TEST_CASE("a failed save leaves the previous sidecar intact and no temporary file") {
+  test::ScratchDir dir;
+  const fs::path file = dir / "take.annotations.json";
+  AnnotationDocument small;
+  REQUIRE(small.addTier(Tier{"t", "", std::nullopt, {{0, 10, "a", ""}}}));
+  REQUIRE(writeAnnotationsJson(file, small));
+  const std::string before = test::readFile(file);
+
+  AnnotationDocument large;
+  Tier many{"many", "", std::nullopt, {}};
+  for (std::int64_t i = 0; i < 20000; ++i)
+    many.intervals.push_back({i * 10, i * 10 + 5, "label", ""});
+  REQUIRE(large.addTier(std::move(many)));
+  // In a child limited to files of 4 KiB, the write fails part way (EFBIG).
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    const auto saved = writeAnnotationsJson(file, large);
+    ::_exit(saved.ok() ? 0
+                       : (saved.error().text().find("write failed") != std::string::npos ? 3 : 4));
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 3);
+  CHECK(test::readFile(file) == before);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir.path()))
+    names.push_back(entry.path().filename().string());
+  CHECK(names == std::vector<std::string>{"take.annotations.json"});
+
+  auto missingFolder = writeAnnotationsJson(dir / "no" / "such" / "folder.json", small);
+  REQUIRE_FALSE(missingFolder);
+  CHECK_THAT(missingFolder.error().text(), Catch::Contains("folder.json: cannot write"));
+}
+
+TEST_CASE("a newer version is refused, an older shape of fields is checked field by field") {
+  auto future = parseAnnotationsJson(
+      R"({"format": "twh-annotations", "version": 2, "tiers": [], "colour": 1})", "f.json");
+  REQUIRE_FALSE(future);
+  CHECK(future.error().text() == "f.json: version: this file is version 2; this TWH Studio reads "
+                                 "version 1 (a newer TWH Studio wrote it)");
+  auto note = parseAnnotationsJson(R"({"format": "twh-annotations", "version": 1, "tiers": [
+      {"name": "t", "intervals": [{"start_ms": 0, "end_ms": 5, "label": "x"}]}]})",
+                                   "n.json");
+  REQUIRE(note);
+  CHECK(note->tier(0).intervals[0].note.empty());
+  CHECK_FALSE(note->tier(0).vocabulary);
+}
+
+TEST_CASE("every malformed sidecar is refused with its expected message") {
+  const int checked = test::checkMalformedCorpus("json", ".json", [](const fs::path& file) {
+    auto read = readAnnotationsJson(file);
+    return read ? std::string("(accepted)") : read.error().text();
+  });
+  CHECK(checked >= 15);
+}

@@ -1,0 +1,256 @@
+#include "core/motion/FingerDetection.h"
+#include "core/motion/ForwardKinematics.h"
+#include "core/takes/DemoTakeGenerator.h"
+#include "render/CameraPresets.h"
+#include "render/OffscreenRenderer.h"
+
+#include <QGuiApplication>
+#include <QImage>
+#include <catch2/catch.hpp>
+#include <cstdlib>
+
+using namespace twh;
+using namespace twh::render;
+
+namespace {
+
+constexpr int kWidth = 480;
+constexpr int kHeight = 360;
+constexpr std::size_t kFrame = 150;
+constexpr glm::vec3 kGhostColour{1.0f, 0.0f, 1.0f};
+
+/// The Qt application and one offscreen renderer for the whole test process.
+struct Gl {
+  int argc = 1;
+  char name[16] = "test_render";
+  char* argv[2] = {name, nullptr};
+  QGuiApplication application{argc, argv};
+  std::unique_ptr<OffscreenRenderer> renderer = OffscreenRenderer::create(4).value();
+};
+
+OffscreenRenderer& renderer() {
+  static Gl gl;
+  return *gl.renderer;
+}
+
+const Motion& demo() {
+  static const Motion motion = generateDemoMotion({.seconds = 2.0, .seed = 7});
+  return motion;
+}
+
+std::shared_ptr<const CharacterMesh> demoMesh() {
+  static const auto mesh = CharacterMesh::build(demo().skeleton).value();
+  return mesh;
+}
+
+/// The demo take with every finger joint of both hands bent by `degrees` about its
+/// curl (Z) axis, or unchanged for 0.
+std::vector<Transform> posed(double curlDegrees) {
+  Motion motion = demo();
+  const TwhFingerJoints fingers = findTwhFingerJoints(motion.skeleton);
+  for (const auto* hand : {&fingers.left, &fingers.right})
+    for (int j : *hand) {
+      const JointChannels& channels = motion.skeleton.channels[std::size_t(j)];
+      for (int c = 0; c < channels.count; ++c)
+        if (channels.types[std::size_t(c)] == ChannelType::Zrotation)
+          motion.frame(kFrame)[channels.first + std::size_t(c)] += curlDegrees;
+    }
+  return worldPose(motion, kFrame);
+}
+
+Scene demoScene() {
+  Scene scene;
+  scene.characters.push_back({demoMesh(), posed(0.0), {0.80f, 0.69f, 0.60f}, {}});
+  return scene;
+}
+
+QImage draw(const Scene& scene, const Camera& camera, int width = kWidth, int height = kHeight) {
+  const SceneView view{camera, ""};
+  auto image = renderer().render(scene, Layout::Single, {&view, 1}, width, height);
+  REQUIRE(image.ok());
+  return image.value();
+}
+
+Camera preset(CameraPreset which, const Scene& scene, int width = kWidth, int height = kHeight) {
+  return presetCamera(which, scene, float(width) / float(height));
+}
+
+int channelDistance(QRgb a, QRgb b) {
+  return std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+         std::abs(qBlue(a) - qBlue(b));
+}
+
+/// Pixels that differ by more than `threshold` (sum over R, G, B) inside the rectangle.
+int differing(const QImage& a, const QImage& b, QRect area = {}, int threshold = 24) {
+  if (area.isNull()) area = a.rect();
+  int count = 0;
+  for (int y = area.top(); y <= area.bottom(); ++y)
+    for (int x = area.left(); x <= area.right(); ++x)
+      count += channelDistance(a.pixel(x, y), b.pixel(x, y)) > threshold;
+  return count;
+}
+
+/// Magenta-ish pixels (the ghost colour over any body colour) inside the rectangle.
+int ghostPixels(const QImage& image, QRect area) {
+  int count = 0;
+  for (int y = std::max(area.top(), 0); y <= std::min(area.bottom(), image.height() - 1); ++y)
+    for (int x = std::max(area.left(), 0); x <= std::min(area.right(), image.width() - 1); ++x) {
+      const QRgb p = image.pixel(x, y);
+      count += qRed(p) > qGreen(p) + 50 && qBlue(p) > qGreen(p) + 50;
+    }
+  return count;
+}
+
+QRect around(glm::vec3 projected, int radius) {
+  return {int(projected.x) - radius, int(projected.y) - radius, 2 * radius + 1, 2 * radius + 1};
+}
+
+} // namespace
+
+TEST_CASE("front view: the character stands centred and covers a plausible area") {
+  const Scene scene = demoScene();
+  const Camera camera = preset(CameraPreset::Front, scene);
+  Scene empty = scene;
+  empty.characters.front().pose.clear(); // not drawn, but the floor stays
+  const QImage image = draw(scene, camera);
+  const QImage background = draw(empty, camera);
+  int count = 0, top = kHeight, bottom = 0;
+  double sumX = 0.0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      if (channelDistance(image.pixel(x, y), background.pixel(x, y)) > 24) {
+        ++count, sumX += x;
+        top = std::min(top, y), bottom = std::max(bottom, y);
+      }
+  const double coverage = double(count) / (kWidth * kHeight);
+  CHECK(coverage > 0.04);
+  CHECK(coverage < 0.35);
+  CHECK(sumX / count == Approx(kWidth / 2.0).margin(kWidth * 0.08));
+  CHECK(bottom - top > kHeight * 0.6);
+
+  // The head and both wrists are drawn where forward kinematics and the camera put them.
+  const auto& character = scene.characters.front();
+  for (int joint : {demo().skeleton.find("b_head"), demo().skeleton.find("b_l_wrist"),
+                    demo().skeleton.find("b_r_wrist")}) {
+    INFO(demo().skeleton.names[std::size_t(joint)]);
+    const glm::vec3 p =
+        camera.project(glm::vec3(character.pose[std::size_t(joint)].translation), kWidth, kHeight);
+    CHECK(differing(image, background, around(p, 2)) > 0);
+  }
+}
+
+TEST_CASE("skeleton and mesh modes draw different pictures") {
+  Scene scene = demoScene();
+  const Camera camera = preset(CameraPreset::Front, scene);
+  Scene empty = scene;
+  empty.characters.clear();
+  const QImage background = draw(empty, camera);
+  const QImage mesh = draw(scene, camera);
+  scene.mode = DrawMode::Skeleton;
+  const QImage skeleton = draw(scene, camera);
+  scene.mode = DrawMode::Both;
+  const QImage both = draw(scene, camera);
+  CHECK(differing(mesh, skeleton) > kWidth * kHeight / 50);
+  CHECK(differing(skeleton, background) > 500);
+  CHECK(differing(skeleton, background) < differing(mesh, background) / 2);
+  CHECK(differing(both, mesh) > 500);
+  CHECK(differing(both, skeleton) > 500);
+}
+
+TEST_CASE("bending the fingers changes the hands close-up") {
+  const Scene scene = demoScene();
+  const Camera camera = preset(CameraPreset::Hands, scene);
+  Scene curled = scene;
+  curled.characters.front().pose = posed(45.0);
+  const QImage open = draw(scene, camera);
+  const QImage closed = draw(curled, camera);
+  CHECK(differing(open, closed) > kWidth * kHeight / 100);
+
+  // Readable size: a finger (knuckle to fingertip) spans tens of pixels in this view.
+  const auto& pose = scene.characters.front().pose;
+  const glm::vec3 knuckle =
+      camera.project(glm::vec3(pose[std::size_t(demo().skeleton.find("b_r_middle1"))].translation),
+                     kWidth, kHeight);
+  const glm::vec3 tip =
+      camera.project(glm::vec3(pose[std::size_t(demo().skeleton.find("b_r_middle3"))].translation),
+                     kWidth, kHeight);
+  CHECK(glm::length(glm::vec2(tip) - glm::vec2(knuckle)) > 20.0f);
+}
+
+TEST_CASE("ghost hands add the model's colour around the wrists, only when shown") {
+  Scene scene = demoScene();
+  scene.characters.front().ghosts.push_back({posed(40.0), kGhostColour, "model"});
+  const Camera camera = preset(CameraPreset::Hands, scene);
+  const auto& pose = scene.characters.front().pose;
+  int near = 0;
+  const QImage with = draw(scene, camera);
+  for (const char* wrist : {"b_l_wrist", "b_r_wrist"}) {
+    const glm::vec3 p = camera.project(
+        glm::vec3(pose[std::size_t(demo().skeleton.find(wrist))].translation), kWidth, kHeight);
+    near += ghostPixels(with, around(p, 60));
+  }
+  CHECK(near > 200);
+  scene.ghosts = false;
+  CHECK(ghostPixels(draw(scene, camera), QRect(0, 0, kWidth, kHeight)) < 5);
+  scene.ghosts = true;
+  scene.characters.front().ghosts.clear();
+  CHECK(ghostPixels(draw(scene, camera), QRect(0, 0, kWidth, kHeight)) < 5);
+}
+
+TEST_CASE("all four panes of a grid are drawn and differ") {
+  const Scene scene = demoScene();
+  Scene empty = scene;
+  empty.characters.clear();
+  const int width = 640, height = 480;
+  const auto panes = layoutPanes(Layout::Grid, width, height);
+  std::vector<SceneView> views;
+  for (auto which :
+       {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top, CameraPreset::Hands})
+    views.push_back({preset(which, scene, panes[0].width, panes[0].height),
+                     std::string(cameraPresetName(which))});
+  const auto grid = renderer().render(scene, Layout::Grid, views, width, height);
+  const auto bare = renderer().render(empty, Layout::Grid, views, width, height);
+  REQUIRE(grid.ok());
+  REQUIRE(bare.ok());
+  std::vector<QImage> cut;
+  for (const Pane& pane : panes) {
+    const QRect rect(pane.x, pane.y, pane.width, pane.height);
+    CHECK(differing(grid.value(), bare.value(), rect) > pane.width * pane.height / 50);
+    cut.push_back(grid.value().copy(rect));
+  }
+  for (std::size_t a = 0; a < cut.size(); ++a)
+    for (std::size_t b = a + 1; b < cut.size(); ++b)
+      CHECK(differing(cut[a], cut[b]) > cut[a].width() * cut[a].height() / 20);
+}
+
+TEST_CASE("the same scene renders to identical pixels") {
+  const Scene scene = demoScene();
+  const Camera camera = preset(CameraPreset::Side, scene);
+  CHECK(draw(scene, camera) == draw(scene, camera));
+}
+
+TEST_CASE("resizing and re-creating the renderer keeps the pictures") {
+  const Scene scene = demoScene();
+  const Camera camera = preset(CameraPreset::Front, scene, 200, 150);
+  const QImage small = draw(scene, camera, 200, 150);
+  const QImage large = draw(scene, camera, 640, 360);
+  CHECK(small.size() == QSize(200, 150));
+  CHECK(large.size() == QSize(640, 360));
+  CHECK(draw(scene, camera, 200, 150) == small);
+  for (int round = 0; round < 2; ++round) {
+    auto fresh = OffscreenRenderer::create(4);
+    REQUIRE(fresh.ok());
+    const SceneView view{camera, ""};
+    auto image = fresh.value()->render(scene, Layout::Single, {&view, 1}, 200, 150);
+    REQUIRE(image.ok());
+    CHECK(image.value() == small);
+  }
+}
+
+TEST_CASE("requests the renderer cannot honour are refused") {
+  const Scene scene = demoScene();
+  const SceneView view{preset(CameraPreset::Front, scene), ""};
+  CHECK_FALSE(renderer().render(scene, Layout::Grid, {&view, 1}, 320, 240).ok());
+  CHECK_FALSE(renderer().render(scene, Layout::Single, {&view, 1}, 8, 240).ok());
+  CHECK_FALSE(renderer().render(scene, Layout::Single, {&view, 1}, 320, 9000).ok());
+}

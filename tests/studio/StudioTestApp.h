@@ -1,0 +1,52 @@
+#pragma once
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QThread>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <unistd.h>
+
+namespace twh::studio::test {
+
+/// The one QApplication of a test executable, made on first use so that listing the tests
+/// needs no display. Without a display (the logic tests) Qt's offscreen platform is used.
+/// Never destroyed: a QApplication torn down by the exit handlers crashes in Qt's post
+/// routines.
+inline QApplication& studioApp() {
+  if (!qEnvironmentVariableIsSet("DISPLAY")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "twh-studio-test";
+  static char* argv[] = {name, nullptr};
+  static QApplication* app = new QApplication(argc, argv);
+  return *app;
+}
+
+/// Runs the event loop until `done` holds or `timeoutMs` passes; returns `done()`.
+inline bool processUntil(const std::function<bool()>& done, int timeoutMs = 30000) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!done() && timer.elapsed() < timeoutMs) {
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    QThread::msleep(1);
+  }
+  return done();
+}
+
+/// A fresh folder under the system's temporary directory, removed afterwards.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() /
+             ("twh-test-studio-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+} // namespace twh::studio::test
