@@ -14,8 +14,14 @@ add_executable(twh
   cli/AnnotationsCommand.cpp
   cli/GuiSession.cpp
   cli/RenderCommand.cpp
+  cli/ExportCommand.cpp
+  cli/BenchExportCommand.cpp
+  cli/BenchRenderCommand.cpp
 )
 target_link_libraries(twh PRIVATE twh_motion twh_audio twh_features twh_takes twh_annotations twh_render nlohmann_json::nlohmann_json assimp::assimp)
+target_link_libraries(twh PRIVATE twh_export)
+
+add_subdirectory(export)
 
 add_subdirectory(studio)
 add_subdirectory(ml)

@@ -84,6 +84,15 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(int width, int height) {
 
 Result<QImage> OffscreenRenderer::render(const Scene& scene, Layout layout,
                                          std::span<const SceneView> views, int width, int height) {
+  return render(std::span<const Scene>(&scene, 1), layout, views, width, height);
+}
+
+Result<QImage> OffscreenRenderer::render(std::span<const Scene> scenes, Layout layout,
+                                         std::span<const SceneView> views, int width, int height) {
+  if (scenes.size() != 1 && int(scenes.size()) != paneCount(layout))
+    return Error{"", 0,
+                 "the layout has " + std::to_string(paneCount(layout)) + " panes but " +
+                     std::to_string(scenes.size()) + " scenes were given"};
   if (int(views.size()) != paneCount(layout))
     return Error{"", 0,
                  "the layout has " + std::to_string(paneCount(layout)) + " panes but " +
@@ -106,7 +115,7 @@ Result<QImage> OffscreenRenderer::render(const Scene& scene, Layout layout,
   const std::vector<Pane> panes = layoutPanes(layout, width, height);
   for (std::size_t i = 0; i < panes.size(); ++i) {
     const Pane& pane = panes[i];
-    renderer_->draw(scene, views[i].camera,
+    renderer_->draw(scenes[scenes.size() == 1 ? 0 : i], views[i].camera,
                     {pane.x, height - pane.y - pane.height, pane.width, pane.height});
   }
   if (multisampled_)
@@ -115,7 +124,11 @@ Result<QImage> OffscreenRenderer::render(const Scene& scene, Layout layout,
   target->release();
   context_->doneCurrent();
   QPainter painter(&image);
-  paintPaneOverlay(painter, scene, panes, views);
+  if (scenes.size() == 1)
+    paintPaneOverlay(painter, scenes[0], panes, views);
+  else
+    for (std::size_t i = 0; i < panes.size(); ++i)
+      paintPaneOverlay(painter, scenes[i], {panes[i]}, views.subspan(i, 1));
   painter.end();
   return image;
 }

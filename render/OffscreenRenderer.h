@@ -34,6 +34,10 @@ public:
   /// ghost legend. Needs exactly paneCount(layout) views and a size from 16 to 8192.
   Result<QImage> render(const Scene& scene, Layout layout, std::span<const SceneView> views,
                         int width, int height);
+  /// The same with a scene of its own in each pane (captured motion beside a model's, in
+  /// video export's grid): needs paneCount(layout) scenes, or one shared by every pane.
+  Result<QImage> render(std::span<const Scene> scenes, Layout layout,
+                        std::span<const SceneView> views, int width, int height);
 
   /// "vendor, renderer, version" of the context, for reports.
   std::string description() const;

@@ -4,6 +4,7 @@
 #include "render/Camera.h"
 #include "render/CharacterMesh.h"
 
+#include <array>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <string>
@@ -14,6 +15,17 @@ namespace twh::render {
 /// How characters are drawn: the skinned body, bones and joints, or the skeleton seen
 /// through a translucent body.
 enum class DrawMode { Mesh, Skeleton, Both };
+
+/// Ghost-hand colours of up to four models, in order (sRGB, 0 to 1), told apart at a glance.
+inline constexpr std::array<glm::vec3, 4> kGhostColours = {{
+    {0.90f, 0.15f, 0.65f},
+    {0.05f, 0.65f, 0.75f},
+    {0.95f, 0.55f, 0.05f},
+    {0.35f, 0.75f, 0.20f},
+}};
+/// Body colours of the first and second character of a scene (sRGB).
+inline constexpr std::array<glm::vec3, 2> kBodyColours = {
+    {{0.80f, 0.69f, 0.60f}, {0.58f, 0.68f, 0.82f}}};
 
 /// Another pose of a character whose hands alone are drawn, translucent, over the
 /// character: the fingers a model synthesised, beside the captured ones.

@@ -15,6 +15,7 @@ namespace twh::render {
 namespace {
 
 constexpr int kMaxShadowCapsules = 96; // floor.frag's kMaxCapsules
+constexpr float kShadowReach = 90.0f;  // floor.frag: heights (cm) beyond which no shadow falls
 constexpr float kGhostAlpha = 0.55f;
 constexpr float kXrayAlpha = 0.30f;
 
@@ -155,8 +156,12 @@ void SceneRenderer::drawFloor(const Scene& scene, const std::vector<std::vector<
     for (const ShadowCapsule& capsule : mesh.shadowCapsules()) {
       if (int(starts.size()) == kMaxShadowCapsules) break;
       const glm::mat4& skin = skins[c][std::size_t(capsule.bone)];
-      starts.emplace_back(glm::vec3(skin * glm::vec4(capsule.a, 1.0f)), capsule.radius);
-      ends.emplace_back(glm::vec3(skin * glm::vec4(capsule.b, 1.0f)), 0.0f);
+      const glm::vec3 a(skin * glm::vec4(capsule.a, 1.0f)), b(skin * glm::vec4(capsule.b, 1.0f));
+      // floor.frag gives a capsule whose every point is kShadowReach or more above the
+      // floor no shadow at all (a factor of exactly 1): leave it out of the per-pixel loop.
+      if (std::min(a.y, b.y) - capsule.radius - floorHeight >= kShadowReach * unit) continue;
+      starts.emplace_back(a, capsule.radius);
+      ends.emplace_back(b, 0.0f);
     }
   }
   if (count) centre /= float(count);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace twh::cli {
 
@@ -111,6 +112,21 @@ std::string CommandLine::helpText() const {
     out += left + spec.help + "\n";
   }
   out += "  --help                show this help\n";
+  return out;
+}
+
+std::optional<std::vector<float>> parseNumbers(const std::string& text, std::size_t count,
+                                               char separator) {
+  std::vector<float> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, separator)) {
+    char* end = nullptr;
+    const float value = std::strtof(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
+    out.push_back(value);
+  }
+  if (out.size() != count) return std::nullopt;
   return out;
 }
 

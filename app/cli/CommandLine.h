@@ -51,6 +51,11 @@ private:
   bool help_ = false;
 };
 
+/// Numbers separated by `separator` ("1280x720" with 'x', "0,90,0" with ','), exactly
+/// `count` finite ones; nullopt for anything else.
+std::optional<std::vector<float>> parseNumbers(const std::string& text, std::size_t count,
+                                               char separator);
+
 /// Prints "twh: message" to stderr and returns the bad-input exit status 2.
 int failUsage(const std::string& message);
 

@@ -22,6 +22,7 @@ int runBench(const std::vector<std::string>& args);
 int runFeatures(const std::vector<std::string>& args);
 int runAnnotations(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
 
 /// train, model and synth run in the sibling binary twh-ml (libtorch-linked): these
 /// forward to it (MlForward.cpp), as does forwardToMl for `twh bench synth`.
@@ -35,5 +36,7 @@ int forwardToMl(const std::vector<std::string>& args);
 /// `twh bench` subcommands.
 int runBenchBvh(const std::vector<std::string>& args);
 int runBenchFeatures(const std::vector<std::string>& args);
+int runBenchExport(const std::vector<std::string>& args);
+int runBenchRender(const std::vector<std::string>& args);
 
 } // namespace twh::cli

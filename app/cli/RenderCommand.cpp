@@ -13,34 +13,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 namespace twh::cli {
 namespace {
-
-constexpr std::array<glm::vec3, 4> kGhostColours = {{
-    {0.90f, 0.15f, 0.65f},
-    {0.05f, 0.65f, 0.75f},
-    {0.95f, 0.55f, 0.05f},
-    {0.35f, 0.75f, 0.20f},
-}};
-constexpr std::array<glm::vec3, 2> kBodyColours = {{{0.80f, 0.69f, 0.60f}, {0.58f, 0.68f, 0.82f}}};
-
-/// Comma-separated numbers, exactly `count` of them.
-std::optional<std::vector<float>> parseNumbers(const std::string& text, std::size_t count,
-                                               char separator) {
-  std::vector<float> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, separator)) {
-    char* end = nullptr;
-    const float value = std::strtof(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
-    out.push_back(value);
-  }
-  if (out.size() != count) return std::nullopt;
-  return out;
-}
 
 std::string describe(const render::Camera& camera) {
   char text[256];
@@ -150,7 +125,8 @@ int runRender(const std::vector<std::string>& args) {
     auto mesh = render::CharacterMesh::build(files[i].motion.skeleton);
     if (!mesh) return failUsage(bvhs[i] + ": " + mesh.error().message);
     const std::size_t f = std::min(frame, files[i].motion.frameCount - 1);
-    scene.characters.push_back({mesh.value(), worldPose(files[i].motion, f), kBodyColours[i], {}});
+    scene.characters.push_back(
+        {mesh.value(), worldPose(files[i].motion, f), render::kBodyColours[i], {}});
   }
   const std::vector<std::string> models = cmd.values("model");
   for (std::size_t i = 0; i < models.size(); ++i) {
@@ -159,9 +135,9 @@ int runRender(const std::vector<std::string>& args) {
     if (file->motion.skeleton.names != first.skeleton.names)
       return failUsage(models[i] + ": its joints differ from " + bvhs.front() + "'s");
     const std::size_t f = std::min(frame, file->motion.frameCount - 1);
-    scene.characters.front().ghosts.push_back({worldPose(file->motion, f),
-                                               kGhostColours[i % kGhostColours.size()],
-                                               std::filesystem::path(models[i]).stem().string()});
+    scene.characters.front().ghosts.push_back(
+        {worldPose(file->motion, f), render::kGhostColours[i % render::kGhostColours.size()],
+         std::filesystem::path(models[i]).stem().string()});
   }
 
   auto session = startGuiSession();

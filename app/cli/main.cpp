@@ -13,6 +13,7 @@ constexpr std::array kCommands = {
     twh::cli::Command{"features", "GeMAPS loudness and alpha ratio of an audio file as CSV", twh::cli::runFeatures},
     twh::cli::Command{"annotations", "convert annotation tiers (json, ELAN, Praat, csv); stats", twh::cli::runAnnotations},
     twh::cli::Command{"render", "draw one frame of a take to a PNG (OpenGL, offscreen)", twh::cli::runRender},
+    twh::cli::Command{"export", "render a take or a stretch of it to MP4 with audio, or PNGs", twh::cli::runExport},
     twh::cli::Command{"demo", "write synthetic TWH-shaped demo takes", twh::cli::runDemo},
     twh::cli::Command{"train", "train a finger-synthesis model (runs twh-ml)", twh::cli::runTrainForward},
     twh::cli::Command{"model", "describe a model file or preset (runs twh-ml)", twh::cli::runModelForward},

@@ -1,7 +1,10 @@
 #include "app/studio/MainWindow.h"
 
+#include "app/studio/AnnotationEditor.h"
 #include "app/studio/AudioClock.h"
+#include "app/studio/FingerErrorTrack.h"
 #include "app/studio/InspectorPanel.h"
+#include "app/studio/ModelsPanel.h"
 #include "app/studio/PlaybackStatus.h"
 #include "app/studio/TakeBrowser.h"
 #include "app/studio/TimelineTracks.h"
@@ -47,13 +50,14 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
 
   status_ = new PlaybackStatus(this);
   statusBar()->addPermanentWidget(status_);
-  for (BackgroundJob* job : {&jobs_, &folderJobs_}) {
+  for (BackgroundJob* job : {&jobs_, &folderJobs_, &models_->jobs()}) {
     connect(status_, &PlaybackStatus::cancelRequested, job, &BackgroundJob::cancel);
     connect(job, &BackgroundJob::started, status_, &PlaybackStatus::showJob);
     connect(job, &BackgroundJob::progress, status_, &PlaybackStatus::setJobProgress);
     connect(job, &BackgroundJob::finished, this, [this](bool cancelled) {
       if (cancelled) statusBar()->showMessage(tr("Cancelled"), 4000);
-      if (!jobs_.isRunning() && !folderJobs_.isRunning()) status_->hideJob();
+      if (!jobs_.isRunning() && !folderJobs_.isRunning() && !models_->jobs().isRunning())
+        status_->hideJob();
     });
   }
   if (audioClock_)
@@ -81,7 +85,11 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
   });
   connect(timeline_, &TimelineView::seekRequested, &transport_, &Transport::seek);
   connect(timeline_, &TimelineView::selectionChanged, &transport_, &Transport::setLoopRange);
+  connect(timeline_, &TimelineView::selectionChanged, models_, &ModelsPanel::setSelection);
+  connect(models_, &ModelsPanel::resultsChanged, this, &MainWindow::showModelResults);
   connect(browser_, &TakeBrowser::openRequested, this, &MainWindow::openTake);
+
+  annotations_ = new AnnotationEditor(*this);
 
   settings_ = std::make_unique<QSettings>(environment_.settingsFile, QSettings::IniFormat);
   restoreSettings();
@@ -113,6 +121,9 @@ void MainWindow::createDocks() {
        Qt::LeftDockWidgetArea);
   dock(inspectorDock_, tr("Inspector"), QStringLiteral("inspectorDock"), inspector_,
        Qt::RightDockWidgetArea);
+  models_ = new ModelsPanel(this);
+  models_->addModelFolder(demoModelFolder());
+  dock(modelsDock_, tr("Models"), QStringLiteral("modelsDock"), models_, Qt::RightDockWidgetArea);
   dock(timelineDock_, tr("Timeline"), QStringLiteral("timelineDock"), timeline_,
        Qt::BottomDockWidgetArea);
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
@@ -244,7 +255,13 @@ void MainWindow::createMenus() {
     modeGroup->addAction(a);
   }
   view->addSeparator();
-  for (QDockWidget* dock : {browserDock_, inspectorDock_, timelineDock_})
+  compareAction_ =
+      view->addAction(tr("&Compare Models"), this, [this](bool on) { setCompareMode(on); });
+  compareAction_->setCheckable(true);
+  compareAction_->setShortcut(QKeySequence(tr("Ctrl+M")));
+  addAction(compareAction_);
+  view->addSeparator();
+  for (QDockWidget* dock : {browserDock_, inspectorDock_, modelsDock_, timelineDock_})
     view->addAction(dock->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -291,6 +308,7 @@ void MainWindow::saveSettings() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   transport_.pause();
+  annotations_->saveNow();
   saveSettings();
   event->accept();
 }
@@ -328,6 +346,7 @@ void MainWindow::showTake(std::shared_ptr<const LoadedTake> take) {
   timeline_->setDuration(take_->durationSeconds());
   inspector_->setTake(take_);
   viewport_->setTake(take_);
+  models_->setTake(take_);
   browser_->setCurrent(take_->files.bvh);
   status_->setFps(motion.fps());
   updateTimeDisplay(0.0);
@@ -340,6 +359,24 @@ void MainWindow::showTake(std::shared_ptr<const LoadedTake> take) {
     message += QStringLiteral(" (%1)").arg(QString::fromStdString(take_->warnings.front()));
   statusBar()->showMessage(message, 8000);
   emit takeOpened();
+}
+
+void MainWindow::setCompareMode(bool on) {
+  compareAction_->setChecked(on);
+  viewport_->setComparePanes(on ? models_->comparePanes() : std::vector<ModelMotion>{});
+}
+
+bool MainWindow::compareMode() const {
+  return compareAction_->isChecked();
+}
+
+void MainWindow::showModelResults() {
+  viewport_->setGhosts(models_->ghosts());
+  if (compareMode()) viewport_->setComparePanes(models_->comparePanes());
+  if (!take_) return;
+  timeline_->clearTracks();
+  addTakeTracks(*timeline_, *take_);
+  addFingerErrorTracks(*timeline_, *models_);
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {

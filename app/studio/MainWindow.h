@@ -20,8 +20,10 @@ class QSettings;
 
 namespace twh::studio {
 
+class AnnotationEditor;
 class AudioClock;
 class InspectorPanel;
+class ModelsPanel;
 class PlaybackStatus;
 class TakeBrowser;
 class TimelineView;
@@ -66,6 +68,12 @@ public:
   InspectorPanel& inspector() { return *inspector_; }
   Viewport& viewport() { return *viewport_; }
   PlaybackStatus& playbackStatus() { return *status_; }
+  /// Annotation tiers of the open take: the session with its undo stack and sidecar.
+  AnnotationEditor& annotations() { return *annotations_; }
+  ModelsPanel& models() { return *models_; }
+  /// Compare mode (View > Compare): the 3D view split into captured and three models.
+  void setCompareMode(bool on);
+  bool compareMode() const;
   /// Take loading (and demo generation), and folder scans: separate, so both can run.
   BackgroundJob& jobs() { return jobs_; }
   BackgroundJob& folderJobs() { return folderJobs_; }
@@ -105,6 +113,7 @@ private:
   void pairTranscript(const QString& path);
   void showShortcuts();
   void showAbout();
+  void showModelResults();
 
   StudioEnvironment environment_;
   std::unique_ptr<QSettings> settings_;
@@ -123,6 +132,10 @@ private:
   QDockWidget* browserDock_ = nullptr;
   QDockWidget* inspectorDock_ = nullptr;
   QDockWidget* timelineDock_ = nullptr;
+  AnnotationEditor* annotations_ = nullptr;
+  ModelsPanel* models_ = nullptr;
+  QDockWidget* modelsDock_ = nullptr;
+  QAction* compareAction_ = nullptr;
   QMenu* recentMenu_ = nullptr;
 
   QAction* openAction_ = nullptr;

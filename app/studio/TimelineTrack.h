@@ -27,6 +27,15 @@ public:
   /// Draws the visible part of the track into `area`: time t is at x = area.left() +
   /// scale.xOf(t).
   virtual void paint(QPainter& painter, const QRect& area, const TimelineScale& scale) const = 0;
+
+  /// Mouse editing, for tracks whose data can be edited: a left press at `seconds` (with
+  /// the zoom, for hit tolerances). Returning true takes the drag: its moves and release
+  /// come here instead of selecting a range. Read-only tracks keep these defaults.
+  virtual bool mousePress(double /*seconds*/, double /*pixelsPerSecond*/) { return false; }
+  virtual void mouseDrag(double /*seconds*/) {}
+  virtual void mouseRelease(double /*seconds*/) {}
+  /// A double click at `seconds`; true when the track used it.
+  virtual bool mouseDoubleClick(double /*seconds*/) { return false; }
 };
 
 /// Colours shared by the timeline's tracks (a dark theme, as video and audio editors use).

@@ -8,6 +8,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace twh::studio {
 
@@ -45,7 +46,15 @@ void TimelineView::addTrack(std::unique_ptr<TimelineTrack> track) {
 }
 
 void TimelineView::clearTracks() {
+  grabbed_ = nullptr;
   tracks_.clear();
+  update();
+}
+
+void TimelineView::removeTracks(const std::function<bool(const TimelineTrack&)>& remove) {
+  if (grabbed_ && remove(*grabbed_)) grabbed_ = nullptr;
+  std::erase_if(tracks_,
+                [&](const std::unique_ptr<TimelineTrack>& track) { return remove(*track); });
   update();
 }
 
@@ -117,6 +126,18 @@ std::vector<TimelineView::Row> TimelineView::layoutRows() const {
     top += height;
   }
   return rows;
+}
+
+QRect TimelineView::trackRect(std::size_t index) const {
+  const Row row = layoutRows().at(index);
+  return QRect(kHeaderWidth, row.top, contentWidth(), row.height);
+}
+
+TimelineTrack* TimelineView::trackAtY(int y) const {
+  const auto rows = layoutRows();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (y >= rows[i].top && y < rows[i].top + rows[i].height) return tracks_[i].get();
+  return nullptr;
 }
 
 void TimelineView::paintRuler(QPainter& painter) const {
@@ -205,10 +226,20 @@ void TimelineView::mousePressEvent(QMouseEvent* event) {
   pressX_ = int(event->position().x());
   pressTime_ = timeAtWidgetX(event->position().x());
   emit seekRequested(pressTime_);
+  TimelineTrack* track = trackAtY(int(event->position().y()));
+  if (track && track->mousePress(pressTime_, scale_.pixelsPerSecond)) {
+    grabbed_ = track;
+    update();
+  }
 }
 
 void TimelineView::mouseMoveEvent(QMouseEvent* event) {
   if (!pressed_) return;
+  if (grabbed_) {
+    grabbed_->mouseDrag(timeAtWidgetX(event->position().x()));
+    update();
+    return;
+  }
   if (!dragging_ && std::abs(int(event->position().x()) - pressX_) < kDragThreshold) return;
   dragging_ = true;
   const double t = timeAtWidgetX(event->position().x());
@@ -221,8 +252,24 @@ void TimelineView::mouseMoveEvent(QMouseEvent* event) {
 void TimelineView::mouseReleaseEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || !pressed_) return;
   pressed_ = false;
+  if (grabbed_) {
+    TimelineTrack* track = std::exchange(grabbed_, nullptr);
+    track->mouseRelease(timeAtWidgetX(event->position().x()));
+    update();
+    return;
+  }
   if (!dragging_) clearSelection();
   dragging_ = false;
+}
+
+void TimelineView::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || event->position().x() < kHeaderWidth) return;
+  TimelineTrack* track = trackAtY(int(event->position().y()));
+  if (track && track->mouseDoubleClick(timeAtWidgetX(event->position().x()))) {
+    update();
+    return;
+  }
+  mousePressEvent(event);
 }
 
 void TimelineView::wheelEvent(QWheelEvent* event) {

@@ -4,6 +4,7 @@
 #include "app/studio/TimelineTrack.h"
 
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,8 +31,13 @@ public:
   double duration() const { return duration_; }
   void addTrack(std::unique_ptr<TimelineTrack> track);
   void clearTracks();
+  /// Removes the tracks `remove` picks (an editor rebuilding its own rows), keeping the
+  /// others in order.
+  void removeTracks(const std::function<bool(const TimelineTrack&)>& remove);
   std::size_t trackCount() const { return tracks_.size(); }
   const TimelineTrack& track(std::size_t index) const { return *tracks_.at(index); }
+  /// The widget rectangle of track `index`'s data area (right of the header).
+  QRect trackRect(std::size_t index) const;
 
   const TimelineScale& scale() const { return scale_; }
   /// Sets zoom and position (clamped to the take).
@@ -68,6 +74,7 @@ protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
 
 private:
@@ -76,6 +83,8 @@ private:
     int height = 0;
   };
   std::vector<Row> layoutRows() const;
+  /// The track whose row holds widget y, if any.
+  TimelineTrack* trackAtY(int y) const;
   void paintRuler(QPainter& painter) const;
   void syncScrollBar();
 
@@ -92,7 +101,8 @@ private:
   bool dragging_ = false;
   bool follow_ = true;
   bool syncing_ = false;
-  bool fitted_ = true; ///< showing the whole take: stays so when resized
+  bool fitted_ = true;               ///< showing the whole take: stays so when resized
+  TimelineTrack* grabbed_ = nullptr; ///< the editing track that took the current drag
 };
 
 } // namespace twh::studio

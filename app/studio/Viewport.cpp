@@ -68,6 +68,17 @@ void Viewport::setFrame(std::int64_t frame) {
   update();
 }
 
+void Viewport::setGhosts(std::vector<ModelMotion> ghosts) {
+  ghosts_ = std::move(ghosts);
+  update();
+}
+
+void Viewport::setComparePanes(std::vector<ModelMotion> panes) {
+  if (panes.size() > 4) panes.resize(4);
+  compare_ = std::move(panes);
+  update();
+}
+
 void Viewport::setPreset(render::CameraPreset preset) {
   preset_ = preset;
   camera_ = render::presetCamera(preset_, scene_, aspect());
@@ -101,7 +112,18 @@ void Viewport::paintGL() {
   const qreal ratio = devicePixelRatioF();
   const int w = int(std::lround(width() * ratio));
   const int h = int(std::lround(height() * ratio));
-  if (renderer_->initialized()) renderer_->draw(scene_, camera_, render::Viewport{0, 0, w, h});
+  const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
+  const std::vector<render::Pane> pixels = render::layoutPanes(layout, w, h);
+  std::vector<render::Scene> scenes;
+  if (compare_.empty()) scenes.push_back(withGhosts(scene_, ghosts_, frame_));
+  for (const ModelMotion& pane : compare_)
+    scenes.push_back(paneScene(scene_, pane, frame_));
+  if (renderer_->initialized())
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      const render::Pane& p = pixels[i];
+      renderer_->draw(scenes[i], camera_,
+                      render::Viewport{p.x, h - p.y - p.height, p.width, p.height});
+    }
 
   QPainter painter(this);
   if (!glError_.isEmpty() || !renderer_->initialized()) {
@@ -111,9 +133,13 @@ void Viewport::paintGL() {
                      tr("The 3D view cannot draw: %1").arg(glError_));
     return;
   }
-  const std::vector<render::Pane> panes{{0, 0, width(), height()}};
-  const render::SceneView view{camera_, std::string(render::cameraPresetName(preset_))};
-  render::paintPaneOverlay(painter, scene_, panes, std::span(&view, 1));
+  const std::vector<render::Pane> panes = render::layoutPanes(layout, width(), height());
+  std::vector<render::SceneView> views;
+  if (compare_.empty()) views.push_back({camera_, std::string(render::cameraPresetName(preset_))});
+  for (const ModelMotion& pane : compare_)
+    views.push_back({camera_, pane.label});
+  for (std::size_t i = 0; i < views.size(); ++i)
+    render::paintPaneOverlay(painter, scenes[i], {panes[i]}, std::span(&views[i], 1));
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "app/studio/LoadedTake.h"
+#include "app/studio/ModelOverlay.h"
 #include "render/CameraPresets.h"
 #include "render/Scene.h"
 #include "render/SceneRenderer.h"
@@ -29,6 +30,12 @@ public:
   const render::Camera& camera() const { return camera_; }
   render::CameraPreset preset() const { return preset_; }
   const render::Scene& scene() const { return scene_; }
+  /// Models' hands drawn as ghosts over the character (empty: none).
+  void setGhosts(std::vector<ModelMotion> ghosts);
+  /// Compare mode: one pane per motion in a 2x2 grid (at most four), each labelled, all
+  /// through the same camera at the same frame; empty goes back to the single view.
+  void setComparePanes(std::vector<ModelMotion> panes);
+  const std::vector<ModelMotion>& comparePanes() const { return compare_; }
   /// The GL set-up error, empty when drawing works.
   QString glError() const { return glError_; }
 
@@ -54,6 +61,8 @@ private:
   render::Camera camera_;
   render::CameraPreset preset_ = render::CameraPreset::Front;
   std::int64_t frame_ = 0;
+  std::vector<ModelMotion> ghosts_;
+  std::vector<ModelMotion> compare_;
   QPoint lastMouse_;
   QString glError_;
 };

@@ -1,5 +1,6 @@
-// twh-studio [TAKE|DIR ...] [--time S] [--screenshot FILE.png] [--settings FILE.ini]
+// twh-studio [TAKE|DIR ...] [--time S] [--compare] [--screenshot FILE.png] [--settings FILE.ini]
 #include "app/studio/MainWindow.h"
+#include "app/studio/ModelsPanel.h"
 #include "app/studio/StudioStyle.h"
 
 #include <QApplication>
@@ -15,9 +16,11 @@ namespace {
 
 constexpr int kScreenshotTimeoutMs = 120000;
 
-// Saves the whole window once the take is shown (after `delayMs` for the first frames),
-// then quits; exits 2 if loading fails or never ends.
-void scheduleScreenshot(twh::studio::MainWindow& window, const QString& file, double time) {
+// Saves the whole window once the take is shown (with `compare`, once the models have
+// synthesized it) and the first frames are drawn, then quits; exits 2 if loading fails or
+// never ends.
+void scheduleScreenshot(twh::studio::MainWindow& window, const QString& file, double time,
+                        bool compare) {
   auto shoot = [&window, file, time] {
     window.transport().seek(time);
     QTimer::singleShot(600, &window, [&window, file] {
@@ -26,7 +29,11 @@ void scheduleScreenshot(twh::studio::MainWindow& window, const QString& file, do
       QApplication::exit(saved ? 0 : 2);
     });
   };
-  QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window, shoot);
+  if (compare)
+    QObject::connect(&window.models(), &twh::studio::ModelsPanel::synthesisFinished, &window,
+                     shoot);
+  else
+    QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window, shoot);
   QObject::connect(&window.jobs(), &twh::studio::BackgroundJob::finished, &window, [&window] {
     if (!window.take() && !window.lastError().isEmpty()) {
       std::fprintf(stderr, "twh-studio: %s\n", qPrintable(window.lastError()));
@@ -68,7 +75,10 @@ int main(int argc, char** argv) {
       QStringLiteral("settings"),
       QStringLiteral("Preferences and window layout file (default: the user's config folder)."),
       QStringLiteral("FILE"));
-  parser.addOptions({time, screenshot, settings});
+  const QCommandLineOption compare(
+      QStringLiteral("compare"),
+      QStringLiteral("Synthesize the take with every model and show the compare view."));
+  parser.addOptions({time, screenshot, settings, compare});
   parser.process(app);
 
   bool timeOk = false;
@@ -92,10 +102,15 @@ int main(int argc, char** argv) {
 
   twh::studio::MainWindow window(environment);
   if (parser.isSet(screenshot))
-    scheduleScreenshot(window, parser.value(screenshot), startTime);
+    scheduleScreenshot(window, parser.value(screenshot), startTime, parser.isSet(compare));
   else if (startTime > 0.0)
     QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window,
                      [&window, startTime] { window.transport().seek(startTime); });
+  if (parser.isSet(compare))
+    QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window, [&window] {
+      window.setCompareMode(true);
+      window.models().synthesizeAll();
+    });
   window.show();
 
   const QStringList paths = parser.positionalArguments();

@@ -11,6 +11,8 @@ namespace {
 
 constexpr double kMaxDurationSeconds = 24.0 * 3600.0;
 constexpr std::size_t kChunkFrames = 16384;
+// readAudio's first read; later reads double what was read so far.
+constexpr std::size_t kFirstReadFrames = std::size_t(1) << 20;
 
 enum class SampleKind { Pcm16, Pcm24, Pcm32, Normalised };
 
@@ -55,7 +57,7 @@ Result<AudioReader> AudioReader::open(const std::filesystem::path& path) {
   if (double(info.frames) / info.samplerate > kMaxDurationSeconds)
     return Error{path.string(), 0,
                  "audio claims " + std::to_string(info.frames) + " samples (" +
-                     std::to_string(int(double(info.frames) / info.samplerate / 3600)) +
+                     std::to_string(std::int64_t(double(info.frames) / info.samplerate / 3600)) +
                      " hours); at most 24 hours are accepted"};
   state->kind = sampleKind(info.format);
   // Integer PCM is read as integers and scaled by openSMILE's constants, not libsndfile's.
@@ -117,8 +119,18 @@ Result<Audio> readAudio(const std::filesystem::path& path) {
   Audio audio;
   audio.sampleRate = reader->sampleRate();
   audio.sourceChannels = reader->channels();
-  audio.samples.resize(std::size_t(reader->frames()));
-  const std::size_t got = reader->read(audio.samples);
+  // The header's frame count is a claim, not a size: grow (doubling) with what is really
+  // decoded, so a small file whose header claims hours allocates only about what it holds.
+  const std::size_t claimed = std::size_t(reader->frames());
+  std::size_t got = 0;
+  std::size_t step = std::min(claimed, kFirstReadFrames);
+  for (;; step = std::min(got, claimed - got)) {
+    audio.samples.reserve(got + step);
+    audio.samples.resize(got + step);
+    const std::size_t n = reader->read(std::span<float>(audio.samples).subspan(got));
+    got += n;
+    if (n < step || got == claimed) break;
+  }
   if (got == 0) return Error{path.string(), 0, "audio file has no readable samples"};
   audio.samples.resize(got);
   for (float v : audio.samples)

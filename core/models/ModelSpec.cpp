@@ -13,7 +13,7 @@ ModelSpec makeModelSpec(Architecture architecture, Preset preset) {
   const bool paper = preset == Preset::Paper;
   switch (architecture) {
   case Architecture::Tcn:
-    spec.sizes = {paper ? 2000 : 128, 0, 0, 5};
+    spec.sizes = {paper ? 2000 : 64, 0, 0, 5};
     spec.trainSteps = 32;
     spec.batchSize = paper ? 32 : 16;
     break;
@@ -23,7 +23,7 @@ ModelSpec makeModelSpec(Architecture architecture, Preset preset) {
     spec.batchSize = paper ? 32 : 16;
     break;
   case Architecture::Vrnn:
-    spec.sizes = {paper ? 1000 : 128, paper ? 1000 : 128, paper ? 1000 : 32, 3};
+    spec.sizes = {paper ? 1000 : 96, paper ? 1000 : 96, paper ? 1000 : 32, 3};
     spec.trainSteps = 32;
     spec.batchSize = paper ? 32 : 16;
     break;

@@ -61,18 +61,23 @@ Motion resampleMotion(const Motion& motion, double targetFps) {
   const std::size_t lastFrame = motion.frameCount - 1;
   out.frameCount = std::size_t(std::floor(motion.frameTimeAt(lastFrame) * targetFps + 1e-6)) + 1;
   out.values.resize(out.frameCount * channels);
-  for (std::size_t k = 0; k < out.frameCount; ++k) {
-    std::size_t index;
-    double fraction;
-    sourcePosition(double(k) / targetFps, 1.0 / motion.fps(), lastFrame, index, fraction);
-    const double* a = motion.values.data() + index * channels;
-    double* dst = out.values.data() + k * channels;
-    if (fraction == 0.0)
-      std::copy(a, a + channels, dst);
-    else
-      blendFrame(motion.skeleton, a, a + channels, fraction, dst);
-  }
+  for (std::size_t k = 0; k < out.frameCount; ++k)
+    sampleMotionAt(motion, double(k) / targetFps, {out.values.data() + k * channels, channels});
   return out;
+}
+
+void sampleMotionAt(const Motion& motion, double seconds, std::span<double> out) {
+  if (motion.frameCount == 0) return;
+  const std::size_t channels = motion.skeleton.channelCount;
+  std::size_t index;
+  double fraction;
+  sourcePosition(std::max(seconds, 0.0), 1.0 / motion.fps(), motion.frameCount - 1, index,
+                 fraction);
+  const double* a = motion.values.data() + index * channels;
+  if (fraction == 0.0)
+    std::copy(a, a + channels, out.data());
+  else
+    blendFrame(motion.skeleton, a, a + channels, fraction, out.data());
 }
 
 } // namespace twh

@@ -13,4 +13,11 @@ namespace twh {
 /// exactly, so resampling to the same rate is the identity. targetFps must be > 0.
 Motion resampleMotion(const Motion& motion, double targetFps);
 
+/// The channel values at `seconds` into the motion, interpolated as resampleMotion does
+/// (rotations slerped between the two nearest frames, positions linear; a time on a frame
+/// copies it): for video export, which samples at its own frame times. Times before 0 or
+/// past the last frame give the first or last frame. `out` must hold channelCount values;
+/// a motion without frames leaves it untouched.
+void sampleMotionAt(const Motion& motion, double seconds, std::span<double> out);
+
 } // namespace twh

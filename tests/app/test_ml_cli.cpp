@@ -1,43 +1,18 @@
-#include "core/motion/BvhReader.h"
-#include "core/motion/FingerDetection.h"
-
-#include <array>
 #include <catch2/catch.hpp>
-#include <cstdio>
+
 #include <filesystem>
 #include <fstream>
+
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
+
+#include "core/motion/BvhReader.h"
+#include "core/motion/FingerDetection.h"
+#include "tests/app/TwhProcess.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-/// Runs build/bin/twh (which forwards the model commands to twh-ml) and captures both streams.
-Run runTwh(const std::string& args) {
-  const fs::path errFile =
-      fs::temp_directory_path() / ("twh-ml-cli-err-" + std::to_string(::getpid()));
-  const std::string command = std::string(TWH_BIN_DIR) + "/twh " + args + " 2>" + errFile.string();
-  Run run;
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::array<char, 65536> buffer{};
-  while (std::size_t got = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    run.out.append(buffer.data(), got);
-  const int raw = ::pclose(pipe);
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream err(errFile);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  fs::remove(errFile);
-  return run;
-}
 
 struct Folder {
   fs::path path = fs::temp_directory_path() / ("twh-ml-cli-" + std::to_string(::getpid()));
@@ -58,7 +33,7 @@ const fs::path& folder() {
 } // namespace
 
 TEST_CASE("twh model --arch gives the parameter count of a preset") {
-  const Run run = runTwh("model --arch tcn --preset paper --json");
+  const TwhRun run = runTwh("model --arch tcn --preset paper --json");
   REQUIRE(run.status == 0);
   const auto json = nlohmann::json::parse(run.out);
   CHECK(json["parameters"] == 29480136);
@@ -68,12 +43,12 @@ TEST_CASE("twh model --arch gives the parameter count of a preset") {
 
 TEST_CASE("twh train, model and synth work end to end on demo takes") {
   const fs::path model = folder() / "lstm.twhm";
-  const Run train = runTwh("train --arch lstm --data " + (folder() / "takes").string() + " --out " +
+  const TwhRun train = runTwh("train --arch lstm --data " + (folder() / "takes").string() + " --out " +
                            model.string() + " --epochs 3 --seed 2 --threads 1");
   INFO(train.err);
   REQUIRE(train.status == 0);
   CHECK(train.err.find("epoch 3/3") != std::string::npos);
-  const Run info = runTwh("model " + model.string() + " --json");
+  const TwhRun info = runTwh("model " + model.string() + " --json");
   REQUIRE(info.status == 0);
   const auto json = nlohmann::json::parse(info.out);
   CHECK(json["architecture"] == "lstm");
@@ -82,7 +57,7 @@ TEST_CASE("twh train, model and synth work end to end on demo takes") {
 
   const fs::path take = folder() / "takes" / "take1_hasFingers_deep101_scale_local.bvh";
   const fs::path out = folder() / "synth.bvh";
-  const Run synth =
+  const TwhRun synth =
       runTwh("synth --model " + model.string() + " --bvh " + take.string() + " --wav " +
              (folder() / "takes" / "take1_deep101.wav").string() + " --out " + out.string());
   INFO(synth.err);
@@ -111,7 +86,7 @@ TEST_CASE("twh train, model and synth work end to end on demo takes") {
 TEST_CASE("twh synth refuses a file that is not a model") {
   const fs::path bogus = folder() / "bogus.twhm";
   std::ofstream(bogus) << "PK\x03\x04 not a model";
-  const Run run = runTwh("synth --model " + bogus.string() + " --bvh x.bvh --out y.bvh");
+  const TwhRun run = runTwh("synth --model " + bogus.string() + " --bvh x.bvh --out y.bvh");
   CHECK(run.status == 2);
   CHECK(run.err.find("not a TWH model file (bad magic)") != std::string::npos);
   CHECK(runTwh("train --data " + folder().string()).status == 2);

@@ -3,3 +3,15 @@ twh_add_test(test_studio_logic
   SOURCES test_waveform_pyramid.cpp test_timeline_scale.cpp test_transport.cpp
   LIBS twh_studio)
 twh_add_test(test_main_window XVFB SOURCES test_main_window.cpp LIBS twh_studio Qt6::Test)
+twh_add_test(test_models_panel XVFB SOURCES test_models_panel.cpp LIBS twh_studio Qt6::Test)
+# The annotation session without a display; the autosave test kills a helper process that
+# edits through the same session code.
+add_executable(annotation_autosave_child annotation_autosave_child.cpp)
+target_link_libraries(annotation_autosave_child PRIVATE twh_annotation_session)
+twh_add_test(test_annotation_session SOURCES test_annotation_session.cpp
+  LIBS twh_annotation_session)
+add_dependencies(test_annotation_session annotation_autosave_child)
+target_compile_definitions(test_annotation_session PRIVATE
+  TWH_AUTOSAVE_CHILD="$<TARGET_FILE:annotation_autosave_child>")
+twh_add_test(test_annotation_window XVFB SOURCES test_annotation_window.cpp
+  LIBS twh_studio Qt6::Test)

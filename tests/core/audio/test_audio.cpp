@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "core/audio/Audio.h"
@@ -115,4 +117,30 @@ TEST_CASE("unreadable, non-audio and empty files are refused by name") {
   auto none = readAudio(empty);
   REQUIRE_FALSE(none.ok());
   CHECK_THAT(none.error().message, Catch::Contains("no samples"));
+}
+
+TEST_CASE("every file of the malformed audio corpus is refused with its expected message") {
+  const fs::path dir = fs::path(TWH_TEST_DATA) / "malformed" / "audio";
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const fs::path expectedPath = fs::path(entry.path()).replace_extension(".expected");
+    if (entry.path().extension() == ".expected" || !fs::exists(expectedPath)) continue;
+    INFO(entry.path().filename().string());
+    std::ifstream in(expectedPath);
+    std::string expected;
+    std::getline(in, expected);
+    auto audio = readAudio(entry.path());
+    REQUIRE_FALSE(audio.ok());
+    CHECK(audio.error().text() == entry.path().string() + expected);
+    ++checked;
+  }
+  CHECK(checked >= 10);
+}
+
+TEST_CASE("a header claiming 20 hours that the file does not hold allocates only what it holds") {
+  // A 0.02 s FLAC whose STREAMINFO claims 1.15 billion samples (4.6 GB as floats).
+  auto audio = readAudio(fs::path(TWH_TEST_DATA) / "malformed" / "audio" / "claims_20_hours.flac");
+  REQUIRE(audio.ok());
+  CHECK(audio->samples.size() == 320);
+  CHECK(audio->samples.capacity() < 4'000'000);
 }

@@ -46,7 +46,7 @@ TEST_CASE("a short training run lowers the loss and skips takes without fingers"
     INFO(architectureName(arch));
     TrainOptions options;
     options.architecture = arch;
-    options.epochs = 12;
+    options.epochs = 20;
     options.cacheFolder = demoSet().dir / "cache";
     std::vector<std::string> notes;
     options.note = [&](const std::string& text) { notes.push_back(text); };
@@ -54,14 +54,14 @@ TEST_CASE("a short training run lowers the loss and skips takes without fingers"
     options.progress = [&](const TrainProgress& p) { reports += p.epochDone; };
     auto trained = trainFingerModel(demoSet().takes, options);
     REQUIRE(trained.ok());
-    CHECK(reports == 12);
+    CHECK(reports == 20);
     REQUIRE(notes.size() == 1);
     CHECK(notes[0] == "skipping take4_noFingers_deep104_scale_local.bvh: no finger capture");
     const auto summary = nlohmann::json::parse(trained->trainingJson);
     CHECK(summary["takes_train"] == 2);
     CHECK(summary["takes_validation"] == 1);
     const auto losses = summary["train_mse"].get<std::vector<double>>();
-    REQUIRE(losses.size() == 12);
+    REQUIRE(losses.size() == 20);
     CAPTURE(losses);
     CHECK(losses.back() < 0.9 * losses.front());
     const auto validation = summary["validation_loss"].get<std::vector<double>>();

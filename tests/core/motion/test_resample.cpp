@@ -78,3 +78,18 @@ TEST_CASE("Euler angles stay continuous across the +-180 degree seam") {
   const Motion fast = resampleMotion(motion, 20);
   CHECK(fast.frame(1)[3] == Approx(180.0));
 }
+
+TEST_CASE("sampleMotionAt matches resampleMotion at its frame times and clamps outside the take") {
+  const Motion motion = twoJointMotion(10, 90);
+  const Motion fast = resampleMotion(motion, 360);
+  std::vector<double> values(motion.skeleton.channelCount);
+  for (std::size_t k : {0, 1, 2, 5, 13, 30}) {
+    sampleMotionAt(motion, double(k) / 360.0, values);
+    const auto expected = fast.frame(k);
+    for (std::size_t c = 0; c < values.size(); ++c) CHECK(values[c] == Approx(expected[c]).margin(1e-9));
+  }
+  sampleMotionAt(motion, -1.0, values);
+  CHECK(std::vector<double>(values) == std::vector<double>(motion.frame(0).begin(), motion.frame(0).end()));
+  sampleMotionAt(motion, 5.0, values);
+  CHECK(std::vector<double>(values) == std::vector<double>(motion.frame(9).begin(), motion.frame(9).end()));
+}

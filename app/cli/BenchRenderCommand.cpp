@@ -1,0 +1,105 @@
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "app/cli/GuiSession.h"
+#include "core/motion/ForwardKinematics.h"
+#include "core/takes/DemoTakeGenerator.h"
+#include "render/CameraPresets.h"
+#include "render/OffscreenRenderer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace twh::cli {
+namespace {
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 720;
+constexpr int kWarmUpFrames = 5;
+
+/// Renders `frames` consecutive frames of the take in the layout (poses, cameras, drawing
+/// and reading the pixels back into a QImage, as export does) and returns frames per
+/// second, or nullopt after printing the renderer's error.
+std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::Layout layout,
+                                 const Motion& motion, const Motion& ghost,
+                                 std::shared_ptr<const render::CharacterMesh> mesh,
+                                 std::size_t frames) {
+  std::vector<render::CameraPreset> presets{render::CameraPreset::Front};
+  if (layout == render::Layout::Grid)
+    presets = {render::CameraPreset::Front, render::CameraPreset::Side, render::CameraPreset::Top,
+               render::CameraPreset::Hands};
+  const std::vector<render::Pane> panes = render::layoutPanes(layout, kWidth, kHeight);
+  render::Scene scene;
+  scene.characters.push_back({std::move(mesh), {}, render::kBodyColours[0], {}});
+  scene.characters.front().ghosts.push_back({{}, render::kGhostColours[0], "seed 2"});
+  std::vector<render::SceneView> views(presets.size());
+  std::uint64_t checksum = 0;
+  std::chrono::steady_clock::time_point start;
+  for (std::size_t i = 0; i < frames + kWarmUpFrames; ++i) {
+    if (i == kWarmUpFrames) start = std::chrono::steady_clock::now();
+    const std::size_t frame = i % motion.frameCount;
+    scene.characters.front().pose = worldPose(motion, frame);
+    scene.characters.front().ghosts.front().pose = worldPose(ghost, frame);
+    for (std::size_t p = 0; p < presets.size(); ++p)
+      views[p] = {
+          render::presetCamera(presets[p], scene, float(panes[p].width) / float(panes[p].height)),
+          std::string(render::cameraPresetName(presets[p]))};
+    auto image = renderer.render(scene, layout, views, kWidth, kHeight);
+    if (!image) {
+      std::cerr << "twh: " << image.error().text() << "\n";
+      return std::nullopt;
+    }
+    checksum += image->constBits()[std::size_t(image->sizeInBytes() / 2)];
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%-6s %zu frames in %.2f s: %.1f fps (%.2f ms a frame; pixel checksum %llu)\n",
+              layout == render::Layout::Grid ? "grid" : "single", frames, seconds,
+              double(frames) / seconds, 1000.0 * seconds / double(frames),
+              static_cast<unsigned long long>(checksum));
+  return double(frames) / seconds;
+}
+
+} // namespace
+
+int runBenchRender(const std::vector<std::string>& args) {
+  CommandLine cmd("twh bench render [--frames N] [--samples N]",
+                  "Renders consecutive frames of a generated demo take at 1280x720 with ghost\n"
+                  "hands of a second demo motion, as one front view and as the 2x2 grid (front,\n"
+                  "side, top, hands), reading every frame's pixels back into an image as export\n"
+                  "does, and prints frames per second of each.",
+                  {{"frames", "N", "frames per layout (default 300)"},
+                   {"samples", "N", "MSAA samples (default 4, as twh render and twh export)"}});
+  if (auto error = cmd.parse(args)) return failUsage(*error);
+  if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
+  if (!cmd.positional().empty())
+    return failUsage("bench render takes no positional arguments (see --help)");
+  std::string error;
+  const double frames = cmd.number("frames", 1, 100000, error).value_or(300.0);
+  if (!error.empty()) return failUsage(error);
+  const double samples = cmd.number("samples", 0, 16, error).value_or(4.0);
+  if (!error.empty()) return failUsage(error);
+
+  const double seconds = (frames + kWarmUpFrames) / 90.0 + 1.0;
+  const Motion motion = generateDemoMotion({.seconds = seconds, .seed = 1});
+  const Motion ghost = generateDemoMotion({.seconds = seconds, .seed = 2});
+  auto mesh = render::CharacterMesh::build(motion.skeleton);
+  if (!mesh) return failUsage(mesh.error().message);
+
+  auto session = startGuiSession();
+  if (!session) return 2;
+  auto renderer = render::OffscreenRenderer::create(int(samples));
+  if (!renderer) return failUsage(renderer.error().text());
+  std::printf("%dx%d, %.0f MSAA samples, %s\n", kWidth, kHeight, samples,
+              renderer.value()->description().c_str());
+  const auto grid = timeFrames(*renderer.value(), render::Layout::Grid, motion, ghost, mesh.value(),
+                               std::size_t(frames));
+  const auto single = timeFrames(*renderer.value(), render::Layout::Single, motion, ghost,
+                                 mesh.value(), std::size_t(frames));
+  if (!grid || !single) return 2;
+  std::printf("render fps 720p grid: %.1f\n", *grid);
+  std::printf("render fps 720p single: %.1f\n", *single);
+  return 0;
+}
+
+} // namespace twh::cli

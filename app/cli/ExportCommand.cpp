@@ -1,0 +1,149 @@
+#include "app/cli/CommandLine.h"
+#include "app/cli/Commands.h"
+#include "app/cli/GuiSession.h"
+#include "app/export/ClipExporter.h"
+#include "render/OffscreenRenderer.h"
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+namespace twh::cli {
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+void onInterrupt(int) {
+  interrupted = true;
+}
+
+/// Parses WxH into the settings; an error message otherwise.
+std::optional<std::string> parseSize(const std::string& text, exporter::ExportSettings& settings) {
+  const auto numbers = parseNumbers(text, 2, 'x');
+  if (!numbers || (*numbers)[0] != std::floor((*numbers)[0]) ||
+      (*numbers)[1] != std::floor((*numbers)[1]))
+    return "--size expects WxH in whole pixels, e.g. 1280x720";
+  settings.width = int((*numbers)[0]);
+  settings.height = int((*numbers)[1]);
+  return std::nullopt;
+}
+
+} // namespace
+
+int runExport(const std::vector<std::string>& args) {
+  CommandLine cmd(
+      "twh export --bvh FILE [--wav FILE] [--model FILE.bvh ...] [--layout single|overlay|grid] "
+      "[--camera NAME] [--from S] [--to S] [--size WxH] [--fps N] [--codec h264|mpeg4] "
+      "(--out FILE.mp4 | --png-dir DIR)",
+      "Renders a take, or a stretch of it, to an MP4 (H.264 or MPEG-4 part 2 with the take's\n"
+      "audio as AAC) or a PNG sequence, with the same OpenGL renderer as the studio (offscreen;\n"
+      "starts its own Xvfb when DISPLAY is unset). Motion is sampled at each video frame's time,\n"
+      "slerped between captured frames. The output appears only when the export succeeds\n"
+      "(Ctrl-C or an error leaves nothing).",
+      {{"bvh", "FILE", "the take's BVH"},
+       {"wav", "FILE", "the take's speech, cut to the range and muxed as AAC (default: silent)"},
+       {"model", "FILE.bvh",
+        "a motion of the same skeleton whose fingers a model synthesised (model files come "
+        "later); up to 3, repeatable",
+        true},
+       {"layout", "LAYOUT",
+        "single (default), overlay (models' hands as ghosts over the take) or grid (2x2: the "
+        "take and up to 3 models; without models four cameras)"},
+       {"camera", "NAME", "front (default), side, top, hands or follow"},
+       {"from", "S", "start in seconds of the take (default 0)"},
+       {"to", "S", "end in seconds of the take (default: its end)"},
+       {"size", "WxH", "frame size, even, from 640x360 to 1920x1080 (default 1280x720)"},
+       {"fps", "N", "frame rate, up to the take's (default 30)"},
+       {"codec", "NAME", "h264 (default; libx264, falls back to mpeg4 when missing) or mpeg4"},
+       {"crf", "N", "H.264 quality, 0 (lossless) to 51 (default 20; mpeg4 maps it to a qscale)"},
+       {"samples", "N", "MSAA samples (default 4; 0 turns anti-aliasing off)"},
+       {"no-burn-in", "", "leave out the take name, time code and pane labels"},
+       {"no-floor", "", "leave out the floor and its shadow"},
+       {"png-dir", "DIR", "write a PNG sequence (and audio.wav) into this new folder instead"},
+       {"out", "FILE.mp4", "the MP4 to write"}});
+  if (auto error = cmd.parse(args)) return failUsage(*error);
+  if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
+  if (!cmd.positional().empty())
+    return failUsage("export takes no positional arguments (see twh export --help)");
+  if (!cmd.has("bvh")) return failUsage("export needs --bvh FILE");
+  if (cmd.has("out") == cmd.has("png-dir"))
+    return failUsage("export needs either --out FILE.mp4 or --png-dir DIR");
+
+  exporter::ExportSettings settings;
+  const auto layout = exporter::parseExportLayout(cmd.value("layout").value_or("single"));
+  if (!layout) return failUsage("--layout expects single, overlay or grid");
+  settings.layout = *layout;
+  const auto camera = render::parseCameraPreset(cmd.value("camera").value_or("front"));
+  if (!camera) return failUsage("--camera expects front, side, top, hands or follow");
+  settings.camera = *camera;
+  const auto codec = exporter::parseVideoCodec(cmd.value("codec").value_or("h264"));
+  if (!codec) return failUsage("--codec expects h264 or mpeg4, not '" + *cmd.value("codec") + "'");
+  settings.codec = *codec;
+  if (auto size = cmd.value("size"))
+    if (auto error = parseSize(*size, settings)) return failUsage(*error);
+  std::string error;
+  if (cmd.has("from")) {
+    const auto from = cmd.number("from", 0, 1e9, error);
+    if (!from) return failUsage(error);
+    settings.from = *from;
+  }
+  if (cmd.has("to")) {
+    const auto to = cmd.number("to", 0, 1e9, error);
+    if (!to) return failUsage(error);
+    settings.to = *to;
+  }
+  if (cmd.has("fps")) {
+    const auto fps = cmd.number("fps", 1e-3, 1000, error);
+    if (!fps) return failUsage(error);
+    settings.fps = *fps;
+  }
+  if (cmd.has("crf")) {
+    const auto crf = cmd.wholeNumber("crf", 0, 51, error);
+    if (!crf) return failUsage(error);
+    settings.crf = int(*crf);
+  }
+  if (cmd.has("samples")) {
+    const auto samples = cmd.wholeNumber("samples", 0, 16, error);
+    if (!samples) return failUsage(error);
+    settings.samples = int(*samples);
+  }
+  settings.burnIn = !cmd.has("no-burn-in");
+  settings.floor = !cmd.has("no-floor");
+  settings.out = cmd.value("out").value_or("");
+  settings.pngDir = cmd.value("png-dir").value_or("");
+
+  std::vector<std::filesystem::path> models;
+  for (const std::string& model : cmd.values("model"))
+    models.emplace_back(model);
+  auto input = exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models);
+  if (!input) return failUsage(input.error().text());
+  if (auto range = exporter::validateExport(*input, settings); !range)
+    return failUsage(range.error().text());
+
+  auto session = startGuiSession();
+  if (!session) return 2;
+  auto renderer = render::OffscreenRenderer::create(settings.samples);
+  if (!renderer) return failUsage(renderer.error().text());
+  exporter::ExportControl control;
+  control.cancel = &interrupted;
+  const bool terminal = ::isatty(STDERR_FILENO);
+  if (terminal)
+    control.progress = [](std::size_t done, std::size_t total) {
+      std::fprintf(stderr, "\rframe %zu / %zu", done, total);
+    };
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  auto summary = exporter::exportClip(*input, settings, *renderer.value(), control);
+  if (terminal) std::fprintf(stderr, "\n");
+  if (!summary) return failUsage(summary.error().text());
+  std::printf("wrote %s: %zu frames, %.3f s at %g fps, %dx%d, %s, in %.2f s (%.2fx real time)\n",
+              summary->output.c_str(), summary->range.frames, summary->range.durationSeconds(),
+              summary->range.fps, settings.width, settings.height, summary->encoding.c_str(),
+              summary->wallSeconds, summary->range.durationSeconds() / summary->wallSeconds);
+  return 0;
+}
+
+} // namespace twh::cli

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "core/Error.h"
+#include "core/annotations/Annotations.h"
+
+#include <QUndoCommand>
+#include <memory>
+
+namespace twh::studio {
+
+/// The undoable edits of an annotation document. Each factory does the edit at once through
+/// the document's checked operations and returns a command whose first redo() does nothing
+/// and whose undo() applies the inverse the document returned; a refused edit returns the
+/// document's Error and leaves it unchanged. The document must outlive the commands.
+using AnnotationCommand = std::unique_ptr<QUndoCommand>;
+
+/// A new interval on tier `tier`.
+Result<AnnotationCommand> addIntervalCommand(AnnotationDocument& document, std::size_t tier,
+                                             Interval interval);
+/// Removes interval `index` of tier `tier`.
+Result<AnnotationCommand> removeIntervalCommand(AnnotationDocument& document, std::size_t tier,
+                                                std::size_t index);
+/// Replaces interval `index` (new bounds, label or note). Commands with the same non-negative
+/// `dragId` that follow each other on the same interval merge into one undo step, so a whole
+/// edge or body drag undoes at once.
+Result<AnnotationCommand> replaceIntervalCommand(AnnotationDocument& document, std::size_t tier,
+                                                 std::size_t index, Interval interval,
+                                                 int dragId = -1);
+/// Inserts a tier at `index` (clamped to the end).
+Result<AnnotationCommand> addTierCommand(AnnotationDocument& document, Tier tier,
+                                         std::size_t index = SIZE_MAX);
+/// Removes tier `index` with its intervals.
+Result<AnnotationCommand> removeTierCommand(AnnotationDocument& document, std::size_t index);
+/// Renames tier `index`; refuses an empty or taken name.
+Result<AnnotationCommand> renameTierCommand(AnnotationDocument& document, std::size_t index,
+                                            std::string name);
+/// Replaces the whole document (an import); never refused, as `replacement` was checked when
+/// it was built.
+AnnotationCommand replaceDocumentCommand(AnnotationDocument& document,
+                                         AnnotationDocument replacement, const QString& text);
+
+} // namespace twh::studio

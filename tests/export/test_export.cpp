@@ -1,0 +1,200 @@
+#include "app/export/ClipExporter.h"
+#include "core/takes/DemoTakeGenerator.h"
+#include "render/OffscreenRenderer.h"
+#include "tests/export/ExportProbe.h"
+
+#include <QGuiApplication>
+#include <fstream>
+#include <iterator>
+
+using namespace twh;
+using namespace twh::exporter;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The Qt application and one offscreen renderer for the whole test process.
+struct Gl {
+  int argc = 1;
+  char name[16] = "test_export";
+  char* argv[2] = {name, nullptr};
+  QGuiApplication application{argc, argv};
+  std::unique_ptr<render::OffscreenRenderer> renderer =
+      render::OffscreenRenderer::create(4).value();
+};
+
+render::OffscreenRenderer& renderer() {
+  static Gl gl;
+  return *gl.renderer;
+}
+
+ScratchFolder& scratch() {
+  static ScratchFolder folder("twh-export-test");
+  return folder;
+}
+
+/// A 5-second demo take with its voice, and up to three other demo motions as models.
+ExportInput demoInput(std::size_t models = 0) {
+  DemoTake take = generateDemoTake({.seconds = 5.0, .seed = 1});
+  ExportInput input{"take1_demo", std::move(take.motion), std::move(take.voice), {}};
+  for (std::size_t m = 0; m < models; ++m)
+    input.models.push_back(
+        {"model " + std::to_string(m + 1), generateDemoMotion({.seconds = 5.0, .seed = 2 + m})});
+  return input;
+}
+
+ExportSettings smallClip(double from, double to, const std::string& out) {
+  ExportSettings settings;
+  settings.from = from;
+  settings.to = to;
+  settings.width = 640;
+  settings.height = 360;
+  settings.out = scratch().path / out;
+  return settings;
+}
+
+double number(const nlohmann::json& value) {
+  return value.is_string() ? std::stod(value.get<std::string>()) : value.get<double>();
+}
+
+} // namespace
+
+TEST_CASE("3 s of a take export as one H.264 stream of 90 frames and AAC of the same length") {
+  const ExportInput input = demoInput();
+  const ExportSettings settings = smallClip(1.0, 4.0, "take.mp4");
+  std::size_t lastProgress = 0;
+  ExportControl control;
+  control.progress = [&](std::size_t done, std::size_t total) {
+    CHECK(done == lastProgress + 1);
+    CHECK(total == 90);
+    lastProgress = done;
+  };
+  auto summary = exportClip(input, settings, renderer(), control);
+  REQUIRE(summary.ok());
+  CHECK(lastProgress == 90);
+  CHECK(summary->encoding == "H.264 (libx264) + AAC");
+
+  const nlohmann::json streams = probeStreams(settings.out);
+  REQUIRE(streams.size() == 2);
+  const nlohmann::json& video = streams[0]["codec_type"] == "video" ? streams[0] : streams[1];
+  const nlohmann::json& audio = streams[0]["codec_type"] == "video" ? streams[1] : streams[0];
+  CHECK(video["codec_name"] == "h264");
+  CHECK(video["pix_fmt"] == "yuv420p");
+  CHECK(video["width"] == 640);
+  CHECK(video["height"] == 360);
+  CHECK(video["avg_frame_rate"] == "30/1");
+  CHECK(video["nb_read_frames"] == "90");
+  CHECK(audio["codec_name"] == "aac");
+  CHECK(audio["sample_rate"] == "16000");
+  const double videoSeconds = number(video["duration"]);
+  CHECK(videoSeconds == Approx(3.0).margin(1e-3));
+  CHECK(std::abs(number(audio["duration"]) - videoSeconds) <= 1.0 / 30.0);
+
+  std::ifstream file(settings.out, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(file), {}};
+  CHECK(bytes.find("moov") < bytes.find("mdat")); // +faststart
+
+  const QImage frame = decodeFrame(settings.out, 1.5);
+  REQUIRE(frame.size() == QSize(640, 360));
+  CHECK(colouredShare(frame, QRect(240, 60, 160, 240)) > 0.15);
+  CHECK(colouredShare(frame, QRect(0, 0, 120, 120)) == 0.0);
+}
+
+TEST_CASE("a grid of the take and three models has four non-empty panes") {
+  const ExportInput input = demoInput(3);
+  ExportSettings settings = smallClip(2.0, 2.5, "grid.mp4");
+  settings.layout = ExportLayout::Grid;
+  auto summary = exportClip(input, settings, renderer());
+  REQUIRE(summary.ok());
+  CHECK(summary->range.frames == 15);
+  const QImage frame = decodeFrame(settings.out, 0.25);
+  for (const QRect pane : {QRect(0, 0, 319, 179), QRect(321, 0, 319, 179), QRect(0, 181, 319, 179),
+                           QRect(321, 181, 319, 179)})
+    CHECK(colouredShare(frame, pane) > 0.03);
+}
+
+TEST_CASE("an overlay draws each model's hands over the take") {
+  const ExportInput input = demoInput(2);
+  ExportSettings settings = smallClip(2.0, 2.2, "overlay.mp4");
+  settings.layout = ExportLayout::Overlay;
+  settings.camera = render::CameraPreset::Hands;
+  REQUIRE(exportClip(input, settings, renderer()).ok());
+  const QImage frame = decodeFrame(settings.out, 0.1);
+  long magenta = 0;
+  for (int y = 0; y < frame.height(); ++y)
+    for (int x = 0; x < frame.width(); ++x) {
+      const QRgb p = frame.pixel(x, y);
+      magenta += qRed(p) > qGreen(p) + 60 && qBlue(p) > qGreen(p) + 30;
+    }
+  CHECK(magenta > 200); // the first model's ghost colour
+}
+
+TEST_CASE("cancelling an export leaves nothing behind") {
+  const ExportInput input = demoInput();
+  fs::create_directories(scratch().path / "cancel");
+  const ExportSettings settings = smallClip(0.0, 3.0, "cancel/clip.mp4");
+  std::atomic<bool> cancel{false};
+  ExportControl control;
+  control.cancel = &cancel;
+  control.progress = [&](std::size_t done, std::size_t) { cancel = done >= 5; };
+  auto summary = exportClip(input, settings, renderer(), control);
+  REQUIRE_FALSE(summary.ok());
+  CHECK(summary.error().text() == kExportCancelled);
+  CHECK(fs::is_empty(scratch().path / "cancel"));
+}
+
+TEST_CASE("MPEG-4 part 2 is the other codec") {
+  const ExportInput input = demoInput();
+  ExportSettings settings = smallClip(0.0, 1.0, "mpeg4.mp4");
+  settings.codec = VideoCodec::Mpeg4;
+  settings.fps = 25;
+  auto summary = exportClip(input, settings, renderer());
+  REQUIRE(summary.ok());
+  CHECK(summary->encoding == "MPEG-4 part 2 + AAC");
+  const nlohmann::json streams = probeStreams(settings.out);
+  REQUIRE(streams.size() == 2);
+  CHECK(streams[0]["codec_name"] == "mpeg4");
+  CHECK(streams[0]["nb_read_frames"] == "25");
+}
+
+TEST_CASE("a PNG sequence has one image per frame and the cut audio") {
+  const ExportInput input = demoInput();
+  ExportSettings settings = smallClip(1.0, 1.5, "");
+  settings.out.clear();
+  settings.pngDir = scratch().path / "frames";
+  settings.fps = 10;
+  REQUIRE(exportClip(input, settings, renderer()).ok());
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(settings.pngDir))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"audio.wav", "frame_000000.png", "frame_000001.png",
+                                          "frame_000002.png", "frame_000003.png",
+                                          "frame_000004.png"});
+  const QImage first(QString::fromStdString((settings.pngDir / "frame_000000.png").string()));
+  CHECK(first.size() == QSize(640, 360));
+  auto audio = readAudio(settings.pngDir / "audio.wav");
+  REQUIRE(audio.ok());
+  CHECK(audio->samples.size() == 8000); // 0.5 s at 16 kHz
+  const std::vector<float> expected(input.audio->samples.begin() + 16000,
+                                    input.audio->samples.begin() + 24000);
+  for (std::size_t i = 0; i < expected.size(); i += 997)
+    CHECK(audio->samples[i] == Approx(expected[i]).margin(1.0 / 32767));
+  settings.pngDir = scratch().path / "frames";
+  auto again = exportClip(input, settings, renderer());
+  REQUIRE_FALSE(again.ok());
+  CHECK_THAT(again.error().text(), Catch::Contains("already exists"));
+}
+
+TEST_CASE("an unwritable output is refused naming it, before anything is rendered") {
+  const ExportInput input = demoInput();
+  const ExportSettings settings = smallClip(0.0, 1.0, "missing-folder/clip.mp4");
+  std::size_t frames = 0;
+  ExportControl control;
+  control.progress = [&](std::size_t, std::size_t) { ++frames; };
+  auto summary = exportClip(input, settings, renderer(), control);
+  REQUIRE_FALSE(summary.ok());
+  CHECK(summary.error().text() ==
+        settings.out.string() + ": cannot write: No such file or directory");
+  CHECK(frames == 0);
+}
