@@ -23,6 +23,7 @@ add_library(twh_render STATIC
   Camera.cpp
   CameraPresets.cpp
   CharacterMesh.cpp
+  DyadPlacement.cpp
   HeadlessDisplay.cpp
   Layout.cpp
   OffscreenRenderer.cpp

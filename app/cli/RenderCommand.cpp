@@ -5,6 +5,7 @@
 #include "core/io/AtomicFile.h"
 #include "core/motion/ForwardKinematics.h"
 #include "render/CameraPresets.h"
+#include "render/DyadPlacement.h"
 #include "render/OffscreenRenderer.h"
 
 #include <QBuffer>
@@ -128,6 +129,14 @@ int runRender(const std::vector<std::string>& args) {
     scene.characters.push_back(
         {mesh.value(), worldPose(files[i].motion, f), render::kBodyColours[i], {}});
   }
+  bool placedApart = false;
+  if (files.size() == 2) {
+    const render::DyadPlacement placement =
+        render::placePair(*scene.characters[0].mesh, worldPose(files[0].motion, 0),
+                          *scene.characters[1].mesh, worldPose(files[1].motion, 0));
+    render::applyPlacement(placement.second, scene.characters[1].pose);
+    placedApart = placement.moved;
+  }
   const std::vector<std::string> models = cmd.values("model");
   for (std::size_t i = 0; i < models.size(); ++i) {
     auto file = loadBvhOrReport(models[i]);
@@ -178,6 +187,9 @@ int runRender(const std::vector<std::string>& args) {
   if (!file) return failUsage(file.error().text());
   file->write({png.constData(), std::size_t(png.size())});
   if (auto written = file->commit(); !written) return failUsage(written.error().text());
+  if (placedApart)
+    std::cout << "dyadic take: both participants stand on one spot; the second is placed "
+              << render::kDyadSpacingCm / 100.0 << " m in front of the first, facing them\n";
   std::cout << "camera " << render::cameraPresetName(presets[0]) << ": "
             << describe(views[0].camera) << "\n"
             << "wrote " << out << " (" << width << "x" << height << ", "

@@ -34,7 +34,6 @@ public:
 private:
   ClipScenes() = default;
   std::vector<render::Scene> scenesAt(std::size_t index) const;
-  std::vector<render::Camera> cameras(const std::vector<render::Scene>& framing) const;
 
   ExportLayout exportLayout_ = ExportLayout::Single;
   bool floor_ = true;

@@ -31,6 +31,8 @@ AnnotationSession::AnnotationSession(QObject* parent) : QObject(parent) {
 
 AnnotationSession::~AnnotationSession() {
   (void)save();
+  // The stack clears itself when destroyed, after the timer it would restart.
+  disconnect(&undoStack_, nullptr, this, nullptr);
 }
 
 QString AnnotationSession::open(const std::filesystem::path& sidecar) {

@@ -201,7 +201,7 @@ Result<AnnotationDocument> parseAnnotationsJson(std::string_view text, const std
   Json root;
   try {
     root = Json::parse(text);
-  } catch (const Json::parse_error& error) {
+  } catch (const Json::exception& error) { // parse_error, and out_of_range for 1e400
     return Error{file, 0, "invalid JSON: " + parseErrorMessage(error.what())};
   }
   FieldReader fields(root, "", file);

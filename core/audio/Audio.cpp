@@ -11,7 +11,11 @@ namespace {
 
 constexpr double kMaxDurationSeconds = 24.0 * 3600.0;
 constexpr std::size_t kChunkFrames = 16384;
-// readAudio's first read; later reads double what was read so far.
+// Frames a file may claim per byte of its size for readAudio to allocate them at once: PCM
+// and FLAC hold about 1 or less, Vorbis at 64 kbit/s and 48 kHz 6. Files claiming more (low
+// bit-rate lossy ones, or lies) are read too, growing with what is decoded.
+constexpr std::size_t kMaxFramesPerByte = 16;
+// readAudio's first read when the claim is not believed; later reads double what was read.
 constexpr std::size_t kFirstReadFrames = std::size_t(1) << 20;
 
 enum class SampleKind { Pcm16, Pcm24, Pcm32, Normalised };
@@ -119,11 +123,15 @@ Result<Audio> readAudio(const std::filesystem::path& path) {
   Audio audio;
   audio.sampleRate = reader->sampleRate();
   audio.sourceChannels = reader->channels();
-  // The header's frame count is a claim, not a size: grow (doubling) with what is really
-  // decoded, so a small file whose header claims hours allocates only about what it holds.
+  // The header's frame count is a claim, not a size. It is trusted up to kMaxFramesPerByte
+  // of the file; beyond that the samples grow (doubling) with what is really decoded, so a
+  // small file whose header claims hours allocates only about what it holds.
   const std::size_t claimed = std::size_t(reader->frames());
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  const bool plausible = !ec && claimed / kMaxFramesPerByte <= bytes;
   std::size_t got = 0;
-  std::size_t step = std::min(claimed, kFirstReadFrames);
+  std::size_t step = plausible ? claimed : std::min(claimed, kFirstReadFrames);
   for (;; step = std::min(got, claimed - got)) {
     audio.samples.reserve(got + step);
     audio.samples.resize(got + step);

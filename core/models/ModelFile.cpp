@@ -184,7 +184,9 @@ Result<Done> saveModelFile(const std::filesystem::path& path, FingerSynthesizer&
   return file->commit();
 }
 
-Result<std::string> readModelHeader(const std::filesystem::path& path) {
+namespace {
+
+Result<std::string> readHeaderUnguarded(const std::filesystem::path& path) {
   auto bytes = readAll(path);
   if (!bytes) return bytes.error();
   auto parsed = parseFile(*bytes, path.string());
@@ -194,7 +196,7 @@ Result<std::string> readModelHeader(const std::filesystem::path& path) {
   return parsed->header.dump(2);
 }
 
-Result<FingerSynthesizer> loadModelFile(const std::filesystem::path& path) {
+Result<FingerSynthesizer> loadUnguarded(const std::filesystem::path& path) {
   const std::string file = path.string();
   auto bytes = readAll(path);
   if (!bytes) return bytes.error();
@@ -263,6 +265,34 @@ Result<FingerSynthesizer> loadModelFile(const std::filesystem::path& path) {
   }
   out.trainingJson = header.value("training", Json::object()).dump();
   return out;
+}
+
+// nlohmann's value() and get() throw on a field of another type ("format": 1); that is a
+// refused file, not a crash.
+Error wrongType(const std::filesystem::path& path, const Json::exception& error) {
+  const std::string what = error.what();
+  const auto close = what.find("] ");
+  return Error{path.string(), 0,
+               "model header has a field of the wrong type: " +
+                   (close == std::string::npos ? what : what.substr(close + 2))};
+}
+
+} // namespace
+
+Result<std::string> readModelHeader(const std::filesystem::path& path) {
+  try {
+    return readHeaderUnguarded(path);
+  } catch (const Json::exception& error) {
+    return wrongType(path, error);
+  }
+}
+
+Result<FingerSynthesizer> loadModelFile(const std::filesystem::path& path) {
+  try {
+    return loadUnguarded(path);
+  } catch (const Json::exception& error) {
+    return wrongType(path, error);
+  }
 }
 
 } // namespace twh

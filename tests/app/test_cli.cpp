@@ -103,3 +103,27 @@ TEST_CASE("usage errors exit 2 and every command has --help") {
     CHECK_THAT(help.out, Catch::Contains("usage: twh " + std::string(command)));
   }
 }
+
+TEST_CASE("twh render places the two participants of a dyadic take apart") {
+  const fs::path out = demoDir() / "dyad.png";
+  const std::string second = (demoDir() / "take2_hasFingers_deep102_scale_local.bvh").string();
+  const TwhRun pair = runTwh("render --bvh " + demoBvh() + " --bvh " + second +
+                             " --size 64x36 --samples 0 --out " + out.string());
+  REQUIRE(pair.status == 0);
+  CHECK_THAT(pair.out, Catch::Contains("the second is placed 1.5 m in front of the first"));
+  CHECK(fs::file_size(out) > 0);
+  const TwhRun alone =
+      runTwh("render --bvh " + demoBvh() + " --size 64x36 --samples 0 --out " + out.string());
+  REQUIRE(alone.status == 0);
+  CHECK_THAT(alone.out, !Catch::Contains("dyadic"));
+}
+
+TEST_CASE("twh bench render prints both frame rates with the single view last") {
+  const TwhRun run = runTwh("bench render --frames 2 --samples 0");
+  REQUIRE(run.status == 0);
+  CHECK_THAT(run.out, Catch::Contains("\nrender fps 720p grid: "));
+  const std::string last = run.out.substr(run.out.rfind('\n', run.out.size() - 2) + 1);
+  REQUIRE(last.starts_with("render fps 720p single: "));
+  CHECK(std::stod(last.substr(24)) > 0.0);
+  CHECK(runTwh("bench render --frames 0").status == 2);
+}

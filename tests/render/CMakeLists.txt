@@ -1,5 +1,6 @@
 # The renderer: geometry, cameras and layouts without a display; pixels under Xvfb.
 twh_add_test(test_render_geometry
   SOURCES test_character_mesh.cpp test_camera.cpp test_layout.cpp test_headless_display.cpp
+          test_dyad_placement.cpp
   LIBS twh_render twh_takes)
 twh_add_test(test_render XVFB SOURCES test_render.cpp LIBS twh_render twh_takes)

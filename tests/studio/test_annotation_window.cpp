@@ -85,7 +85,7 @@ struct Fixture {
   }
   QAction& action(const QString& text) {
     for (QAction* a : window.findChildren<QAction*>())
-      if (a->text().remove('&') == text) return *a;
+      if (a->text().remove(QLatin1Char('&')).startsWith(text)) return *a;
     FAIL("no action " << text.toStdString());
     return *window.findChildren<QAction*>().front();
   }

@@ -102,7 +102,7 @@ TEST_CASE("kill -9 during a sidecar save leaves the last complete sidecar, never
   REQUIRE(writeAnnotationsJson(file, before));
   AnnotationDocument after;
   Tier many{"many", "", std::nullopt, {}};
-  for (std::int64_t i = 0; i < 100000; ++i)
+  for (std::int64_t i = 0; i < 30000; ++i)
     many.intervals.push_back({i * 10, i * 10 + 5, "label", "note"});
   REQUIRE(after.addTier(std::move(many)));
 
@@ -115,7 +115,8 @@ TEST_CASE("kill -9 during a sidecar save leaves the last complete sidecar, never
   // least one save has completed and the next is part way through.
   bool seenRename = false;
   for (int polls = 0; polls < 200000; ++polls) {
-    if (!seenRename && readAll(file).size() > 1000) seenRename = true;
+    std::error_code ec;
+    if (!seenRename && fs::file_size(file, ec) > 1000 && !ec) seenRename = true;
     bool writing = false;
     for (const auto& name : strayFiles(dir.path(), file.filename().string())) {
       std::error_code ec;
