@@ -90,6 +90,11 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
   connect(browser_, &TakeBrowser::openRequested, this, &MainWindow::openTake);
 
   annotations_ = new AnnotationEditor(*this);
+  // One tabbed stack on the right, so the side docks' minimum heights do not squeeze the
+  // timeline (and its annotation and error rows) under the 3D view.
+  tabifyDockWidget(inspectorDock_, modelsDock_);
+  tabifyDockWidget(modelsDock_, &annotations_->dock());
+  inspectorDock_->raise();
 
   settings_ = std::make_unique<QSettings>(environment_.settingsFile, QSettings::IniFormat);
   restoreSettings();
