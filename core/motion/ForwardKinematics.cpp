@@ -4,6 +4,21 @@
 
 namespace twh {
 
+namespace {
+
+glm::dquat composeRotation(const JointSampling& s, const double* values) {
+  glm::dquat q(1.0, 0.0, 0.0, 0.0);
+  for (std::uint8_t r = 0; r < s.rotationCount; ++r)
+    q = q * axisRotation(s.rotationAxis[r], values[s.rotationIndex[r]]);
+  return q;
+}
+
+} // namespace
+
+glm::dquat jointRotation(const Motion& motion, std::size_t frame, int joint) {
+  return composeRotation(motion.skeleton.sampling[std::size_t(joint)], motion.frame(frame).data());
+}
+
 void sampleLocalPose(const Motion& motion, std::size_t frame, std::span<Transform> locals) {
   const Skeleton& skeleton = motion.skeleton;
   const double* values = motion.values.data() + frame * skeleton.channelCount;
@@ -13,10 +28,7 @@ void sampleLocalPose(const Motion& motion, std::size_t frame, std::span<Transfor
     local.translation = skeleton.offsets[j];
     for (int a = 0; a < 3; ++a)
       if (s.position[a] >= 0) local.translation[a] = values[s.position[a]];
-    glm::dquat q(1.0, 0.0, 0.0, 0.0);
-    for (std::uint8_t r = 0; r < s.rotationCount; ++r)
-      q = q * axisRotation(s.rotationAxis[r], values[s.rotationIndex[r]]);
-    local.rotation = q;
+    local.rotation = composeRotation(s, values);
   }
 }
 
@@ -37,7 +49,8 @@ std::vector<Transform> worldPose(const Motion& motion, std::size_t frame) {
   return worlds;
 }
 
-void worldPoses(const Motion& motion, std::size_t first, std::size_t count, std::span<Transform> out) {
+void worldPoses(const Motion& motion, std::size_t first, std::size_t count,
+                std::span<Transform> out) {
   const std::size_t n = motion.skeleton.jointCount();
   std::vector<Transform> locals(n);
   for (std::size_t f = 0; f < count; ++f) {
@@ -46,10 +59,12 @@ void worldPoses(const Motion& motion, std::size_t first, std::size_t count, std:
   }
 }
 
-std::vector<glm::dvec3> endSitePositions(const Skeleton& skeleton, std::span<const Transform> worlds) {
+std::vector<glm::dvec3> endSitePositions(const Skeleton& skeleton,
+                                         std::span<const Transform> worlds) {
   std::vector<glm::dvec3> out;
   out.reserve(skeleton.endSites.size());
-  for (const EndSite& site : skeleton.endSites) out.push_back(worlds[std::size_t(site.parent)].apply(site.offset));
+  for (const EndSite& site : skeleton.endSites)
+    out.push_back(worlds[std::size_t(site.parent)].apply(site.offset));
   return out;
 }
 

@@ -9,6 +9,9 @@
 
 namespace twh {
 
+/// The local rotation of one joint at one frame: its rotation channels composed in file order.
+glm::dquat jointRotation(const Motion& motion, std::size_t frame, int joint);
+
 /// Local transform of every joint at one frame: position channels replace the matching
 /// OFFSET component (the TWH convention; an OFFSET component without a channel is kept),
 /// rotation channels compose in file order. `locals` must hold jointCount() entries.

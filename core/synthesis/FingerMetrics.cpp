@@ -1,5 +1,6 @@
 #include "core/synthesis/FingerMetrics.h"
 
+#include "core/motion/ForwardKinematics.h"
 #include "core/motion/Rotation.h"
 #include "core/synthesis/SynthesisLayout.h"
 
@@ -7,18 +8,6 @@
 #include <glm/geometric.hpp>
 
 namespace twh {
-
-namespace {
-
-glm::dquat jointRotation(const Motion& motion, std::size_t frame, int joint) {
-  const JointSampling& s = motion.skeleton.sampling[std::size_t(joint)];
-  std::array<double, 3> angles{};
-  for (std::size_t r = 0; r < s.rotationCount; ++r)
-    angles[r] = motion.frame(frame)[std::size_t(s.rotationIndex[r])];
-  return eulerToQuat({angles.data(), s.rotationCount}, {s.rotationAxis.data(), s.rotationCount});
-}
-
-} // namespace
 
 Result<double> fingerAngleErrorDegrees(const Motion& synthesized, const Motion& captured) {
   if (synthesized.frameCount != captured.frameCount || captured.frameCount == 0)

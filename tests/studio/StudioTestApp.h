@@ -1,5 +1,7 @@
 #pragma once
 
+#include "app/studio/MainWindow.h"
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QThread>
@@ -48,5 +50,14 @@ struct TempDir {
     std::filesystem::remove_all(path, ignored);
   }
 };
+
+/// Settings and cache inside `dir` and no audio outputs (silent playback), so a test never
+/// touches the user's files or sound device.
+inline StudioEnvironment environmentIn(const TempDir& dir) {
+  StudioEnvironment environment;
+  environment.settingsFile = QString::fromStdString((dir.path / "studio.ini").string());
+  environment.cacheFolder = QString::fromStdString((dir.path / "cache").string());
+  return environment;
+}
 
 } // namespace twh::studio::test

@@ -17,6 +17,7 @@
 using namespace twh::studio;
 using twh::Interval;
 using twh::studio::test::processUntil;
+using twh::studio::test::environmentIn;
 using twh::studio::test::TempDir;
 
 namespace {
@@ -41,12 +42,6 @@ struct Fixture {
     auto paths = twh::writeDemoTake(dir, options);
     REQUIRE(paths.ok());
     return *paths;
-  }
-  static StudioEnvironment environmentIn(const TempDir& dir) {
-    StudioEnvironment environment;
-    environment.settingsFile = QString::fromStdString((dir.path / "studio.ini").string());
-    environment.cacheFolder = QString::fromStdString((dir.path / "cache").string());
-    return environment;
   }
 
   AnnotationSession& session() { return window.annotations().session(); }
@@ -125,7 +120,7 @@ TEST_CASE("tiers from templates become timeline rows and their sidecar opens wit
       },
       5000));
   f.window.close();
-  MainWindow again(Fixture::environmentIn(f.dir));
+  MainWindow again(environmentIn(f.dir));
   again.openPaths({QString::fromStdString(f.paths.bvh.string())});
   REQUIRE(processUntil([&] { return again.take() && !again.jobs().isRunning(); }));
   CHECK(again.annotations().session().document().tiers().size() == 3);

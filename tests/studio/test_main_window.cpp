@@ -17,16 +17,11 @@
 
 using namespace twh::studio;
 using twh::studio::test::processUntil;
+using twh::studio::test::environmentIn;
 using twh::studio::test::TempDir;
 
 namespace {
 
-StudioEnvironment environmentIn(const TempDir& dir) {
-  StudioEnvironment environment;
-  environment.settingsFile = QString::fromStdString((dir.path / "studio.ini").string());
-  environment.cacheFolder = QString::fromStdString((dir.path / "cache").string());
-  return environment; // no audio outputs: silent
-}
 
 bool waitForTake(MainWindow& window) {
   return processUntil([&] { return window.take() && !window.jobs().isRunning(); });

@@ -15,16 +15,11 @@
 
 using namespace twh::studio;
 using twh::studio::test::processUntil;
+using twh::studio::test::environmentIn;
 using twh::studio::test::TempDir;
 
 namespace {
 
-StudioEnvironment environmentIn(const TempDir& dir) {
-  StudioEnvironment environment;
-  environment.settingsFile = QString::fromStdString((dir.path / "studio.ini").string());
-  environment.cacheFolder = QString::fromStdString((dir.path / "cache").string());
-  return environment;
-}
 
 void openDemo(MainWindow& window) {
   window.show();

@@ -4,19 +4,13 @@
 #include "core/takes/DemoTakeGenerator.h"
 
 #include <catch2/catch.hpp>
+
+#include "core/motion/ForwardKinematics.h"
 #include <glm/geometric.hpp>
 
 using namespace twh;
 
 namespace {
-
-glm::dquat channelRotation(const Motion& motion, std::size_t frame, int joint) {
-  const JointSampling& s = motion.skeleton.sampling[std::size_t(joint)];
-  std::array<double, 3> angles{};
-  for (std::size_t r = 0; r < s.rotationCount; ++r)
-    angles[r] = motion.frame(frame)[std::size_t(s.rotationIndex[r])];
-  return eulerToQuat({angles.data(), s.rotationCount}, {s.rotationAxis.data(), s.rotationCount});
-}
 
 double angleBetweenDegrees(const glm::dquat& a, const glm::dquat& b) {
   return glm::degrees(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(a, b)))));
@@ -53,8 +47,8 @@ TEST_CASE("captured fingers -> outputs -> rotations reproduce the capture") {
   double worst = 0.0;
   for (std::size_t k = 0; k < frames->frames; ++k)
     for (int joint : joints->fingers)
-      worst = std::max(worst, angleBetweenDegrees(channelRotation(motion, 9 * k, joint),
-                                                  channelRotation(*written, 9 * k, joint)));
+      worst = std::max(worst, angleBetweenDegrees(jointRotation(motion, 9 * k, joint),
+                                                  jointRotation(*written, 9 * k, joint)));
   CHECK(worst < 0.1);
 
   // Every channel that is not a finger rotation is exactly as captured, on every frame.
@@ -70,9 +64,9 @@ TEST_CASE("captured fingers -> outputs -> rotations reproduce the capture") {
   // Between model frames the written rotation lies on the slerp arc of its neighbours.
   for (std::size_t k = 0; k + 1 < frames->frames; k += 7)
     for (int joint : joints->fingers) {
-      const glm::dquat a = channelRotation(*written, 9 * k, joint);
-      const glm::dquat b = channelRotation(*written, 9 * k + 9, joint);
-      const glm::dquat mid = channelRotation(*written, 9 * k + 3, joint);
+      const glm::dquat a = jointRotation(*written, 9 * k, joint);
+      const glm::dquat b = jointRotation(*written, 9 * k + 9, joint);
+      const glm::dquat mid = jointRotation(*written, 9 * k + 3, joint);
       CHECK(angleBetweenDegrees(a, mid) + angleBetweenDegrees(mid, b) ==
             Approx(angleBetweenDegrees(a, b)).margin(1e-4));
       CHECK(angleBetweenDegrees(a, mid) == Approx(angleBetweenDegrees(a, b) / 3).margin(1e-4));
