@@ -3,6 +3,7 @@
 #include "core/io/AtomicFile.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -34,6 +35,22 @@ Result<Done> writeTextFileAtomically(const std::filesystem::path& file, const st
   if (!out) return out.error();
   out->write(text);
   return out->commit();
+}
+
+std::string fixedSeconds(std::int64_t ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%lld.%03lld", static_cast<long long>(ms / 1000),
+                static_cast<long long>(ms % 1000));
+  return text;
+}
+
+std::string doubleQuoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    out += c;
+    if (c == '"') out += '"';
+  }
+  return out + "\"";
 }
 
 } // namespace twh

@@ -3,6 +3,7 @@
 #include "core/Error.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,5 +20,11 @@ Result<std::string> readTextFile(const std::filesystem::path& file,
 
 /// Writes text atomically with AtomicFile: readers see the old file or the complete new one.
 Result<Done> writeTextFileAtomically(const std::filesystem::path& file, const std::string& text);
+
+/// Milliseconds as seconds with exactly three decimals: 1500 -> "1.500", 1 -> "0.001".
+std::string fixedSeconds(std::int64_t ms);
+
+/// Text in double quotes with every inner double quote doubled (CSV and Praat alike).
+std::string doubleQuoted(const std::string& text);
 
 } // namespace twh

@@ -2,7 +2,6 @@
 #include "core/annotations/TextGridFormat.h"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace twh {
 
@@ -10,24 +9,11 @@ namespace {
 
 /// Milliseconds as exact decimal seconds: 1500 -> "1.5", 2000 -> "2", 1 -> "0.001".
 std::string seconds(std::int64_t ms) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%lld.%03lld", static_cast<long long>(ms / 1000),
-                static_cast<long long>(ms % 1000));
-  std::string out = text;
+  std::string out = fixedSeconds(ms);
   while (out.back() == '0')
     out.pop_back();
   if (out.back() == '.') out.pop_back();
   return out;
-}
-
-/// A Praat string literal: double quotes doubled.
-std::string praatString(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    out += c;
-    if (c == '"') out += '"';
-  }
-  return out + "\"";
 }
 
 } // namespace
@@ -52,14 +38,14 @@ std::string annotationsToTextGrid(const AnnotationDocument& document) {
     }
     if (at < endMs) tiled.push_back(Interval{at, endMs, {}, {}});
     out += "    item [" + std::to_string(t + 1) +
-           "]:\n        class = \"IntervalTier\" \n        name = " + praatString(tier.name) +
+           "]:\n        class = \"IntervalTier\" \n        name = " + doubleQuoted(tier.name) +
            " \n        xmin = 0 \n        xmax = " + end +
            " \n        intervals: size = " + std::to_string(tiled.size()) + " \n";
     for (std::size_t i = 0; i < tiled.size(); ++i)
       out += "        intervals [" + std::to_string(i + 1) +
              "]:\n            xmin = " + seconds(tiled[i].startMs) +
              " \n            xmax = " + seconds(tiled[i].endMs) +
-             " \n            text = " + praatString(tiled[i].label) + " \n";
+             " \n            text = " + doubleQuoted(tiled[i].label) + " \n";
   }
   return out;
 }
