@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/Error.h"
+#include "core/motion/Motion.h"
+
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "core/Error.h"
-#include "core/motion/Motion.h"
 
 namespace twh {
 

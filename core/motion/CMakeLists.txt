@@ -1,5 +1,8 @@
 add_library(twh_motion STATIC
+  BvhHierarchy.cpp
+  BvhMotion.cpp
   BvhReader.cpp
+  BvhText.cpp
   BvhWriter.cpp
   FingerDetection.cpp
   ForwardKinematics.cpp
