@@ -2,10 +2,27 @@
 #include "app/ml/MlCommands.h"
 #include "core/models/ModelFile.h"
 
+#include <cstdint>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 namespace twh::cli {
+
+namespace {
+
+/// A number of the training summary, 0 when missing or of another kind: a file's summary
+/// is kept verbatim, and a damaged one must not abort the command.
+template <class T> T summaryNumber(const nlohmann::ordered_json& summary, const char* key) {
+  const auto it = summary.find(key);
+  if (it == summary.end()) return T{};
+  if constexpr (std::is_integral_v<T>)
+    return it->is_number_integer() ? it->get<T>() : T{};
+  else
+    return it->is_number() ? it->get<T>() : T{};
+}
+
+} // namespace
 
 int runModel(const std::vector<std::string>& args) {
   CommandLine cmd(
@@ -56,10 +73,11 @@ int runModel(const std::vector<std::string>& args) {
             << "parameters:   " << out["parameters"] << "\n";
   if (out.contains("training")) {
     const auto& t = out["training"];
-    std::cout << "training:     " << t.value("epochs", 0) << " epochs on "
-              << t.value("takes_train", 0) << " takes (" << t.value("frames_train", 0)
-              << " frames), best epoch " << t.value("best_epoch", 0) << ", validation loss "
-              << t.value("best_validation_loss", 0.0) << "\n";
+    std::cout << "training:     " << summaryNumber<std::int64_t>(t, "epochs") << " epochs on "
+              << summaryNumber<std::int64_t>(t, "takes_train") << " takes ("
+              << summaryNumber<std::int64_t>(t, "frames_train") << " frames), best epoch "
+              << summaryNumber<std::int64_t>(t, "best_epoch") << ", validation loss "
+              << summaryNumber<double>(t, "best_validation_loss") << "\n";
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include "core/annotations/AnnotationJson.h"
 #include "core/annotations/EafFormat.h"
 #include "core/annotations/TextGridFormat.h"
+#include "core/io/AtomicFile.h"
 
 #include <QDateTime>
 #include <algorithm>
@@ -38,6 +39,8 @@ AnnotationSession::~AnnotationSession() {
 QString AnnotationSession::open(const std::filesystem::path& sidecar) {
   close();
   sidecar_ = sidecar;
+  // Saves killed with SIGKILL leave AtomicFile temporaries in the take folder.
+  (void)removeStaleTemporaries(sidecar_.parent_path());
   std::error_code ignored;
   if (!std::filesystem::exists(sidecar_, ignored)) {
     emit changed();

@@ -1,1 +1,2 @@
 twh_add_test(test_atomic_kill SOURCES test_atomic_kill.cpp LIBS twh_io twh_annotations)
+twh_add_test(test_stale_temporaries SOURCES test_stale_temporaries.cpp LIBS twh_io)
