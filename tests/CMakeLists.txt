@@ -6,17 +6,25 @@ target_link_libraries(twh_test_main PUBLIC Catch2::Catch2)
 
 set(TWH_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# twh_add_test(NAME [XVFB] SOURCES ... LIBS ...): one Catch2 executable, its cases registered in
-# CTest. XVFB: each case runs under its own Xvfb (tests/xvfb-test), one at a time (parallel
-# xvfb-run -a instances pick the same display), for tests that need a display or OpenGL.
+# twh_add_test(NAME [XVFB] [LOCK RESOURCE] SOURCES ... LIBS ...): one Catch2 executable, its
+# cases registered in CTest. XVFB: each case runs under its own Xvfb (tests/xvfb-test), one at
+# a time (parallel xvfb-run -a instances pick the same display), for tests that need a display
+# or OpenGL. LOCK: the cases never run at the same time as other cases holding RESOURCE.
 function(twh_add_test name)
-  cmake_parse_arguments(ARG "XVFB" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "XVFB" "LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  set(discover_options)
+  set(locks)
   if(ARG_XVFB)
     set_target_properties(${name} PROPERTIES
       CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/xvfb-test)
-    set(discover_options PROPERTIES RESOURCE_LOCK xvfb)
+    list(APPEND locks xvfb)
+  endif()
+  if(ARG_LOCK)
+    list(APPEND locks ${ARG_LOCK})
+  endif()
+  set(discover_options)
+  if(locks)
+    set(discover_options PROPERTIES RESOURCE_LOCK "${locks}")
   endif()
   target_link_libraries(${name} PRIVATE twh_test_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -39,3 +47,4 @@ add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(export)
 add_subdirectory(studio)
+add_subdirectory(hardening)

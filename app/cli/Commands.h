@@ -29,6 +29,7 @@ int runExport(const std::vector<std::string>& args);
 int runTrainForward(const std::vector<std::string>& args);
 int runModelForward(const std::vector<std::string>& args);
 int runSynthForward(const std::vector<std::string>& args);
+int runEvalForward(const std::vector<std::string>& args);
 /// Replaces the process by <dir of this executable>/twh-ml with `args`; returns 2 with a
 /// message only when that fails.
 int forwardToMl(const std::vector<std::string>& args);

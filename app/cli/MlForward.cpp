@@ -47,5 +47,8 @@ int runModelForward(const std::vector<std::string>& args) {
 int runSynthForward(const std::vector<std::string>& args) {
   return forwardCommand("synth", args);
 }
+int runEvalForward(const std::vector<std::string>& args) {
+  return forwardCommand("eval", args);
+}
 
 } // namespace twh::cli

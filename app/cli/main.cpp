@@ -18,6 +18,7 @@ constexpr std::array kCommands = {
     twh::cli::Command{"train", "train a finger-synthesis model (runs twh-ml)", twh::cli::runTrainForward},
     twh::cli::Command{"model", "describe a model file or preset (runs twh-ml)", twh::cli::runModelForward},
     twh::cli::Command{"synth", "synthesize a take's fingers with a model (runs twh-ml)", twh::cli::runSynthForward},
+    twh::cli::Command{"eval", "compare models and baselines with captured fingers (runs twh-ml)", twh::cli::runEvalForward},
     twh::cli::Command{"bench", "measure parsing and processing speed", twh::cli::runBench},
 };
 

@@ -1,12 +1,16 @@
 #include "app/cli/CommandLine.h"
 #include "app/ml/MlCommands.h"
+#include "core/features/ExtractFeatures.h"
 #include "core/models/FingerModel.h"
+#include "core/synthesis/FingerEncoding.h"
+#include "core/synthesis/Normalisation.h"
+#include "core/synthesis/TakeFrames.h"
+#include "core/takes/DemoTakeGenerator.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <random>
 
 namespace twh::cli {
 
@@ -16,32 +20,74 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<float> normalNoise(std::size_t count, std::mt19937& random) {
-  std::normal_distribution<float> normal;
-  std::vector<float> out(count);
-  for (float& v : out)
-    v = normal(random);
-  return out;
+/// A generated demo take (TWH skeleton at 90 fps and its voice) through the model pipeline:
+/// normalised inputs and outputs at 10 fps, each normalised over the take itself.
+struct BenchTake {
+  std::size_t frames = 0;
+  std::vector<float> inputs;  ///< frames * kInputDim
+  std::vector<float> outputs; ///< frames * kOutputDim
+};
+
+Result<BenchTake> benchTake(double seconds) {
+  DemoTakeOptions options;
+  options.seconds = seconds;
+  const DemoTake demo = generateDemoTake(options);
+  auto track = extractFeatures(demo.voice);
+  if (!track) return track.error();
+  const FeatureTrack audio10 = resampleTrack(*track, int(kModelFps));
+  auto frames = extractTakeFrames(demo.motion, &audio10, "demo take");
+  if (!frames) return frames.error();
+  DistalAxisEstimator axes;
+  axes.add(*frames);
+  BenchTake take{frames->frames, std::move(frames->inputs), encodeOutputs(*frames, axes.axes())};
+  for (auto [values, dim] : {std::pair{&take.inputs, kInputDim}, {&take.outputs, kOutputDim}}) {
+    NormalisationBuilder stats(dim);
+    stats.add(*values);
+    stats.build().normalise(*values);
+  }
+  return take;
+}
+
+/// One batch of the model's training shape: consecutive windows of the take (wrapping
+/// around), each with the history the model needs before its targets.
+TrainBatch trainBatch(const BenchTake& take, const FingerModel& model) {
+  TrainBatch batch;
+  batch.batch = std::size_t(model.spec().batchSize);
+  batch.steps = std::size_t(model.spec().trainSteps);
+  batch.history = model.historyFrames();
+  const std::size_t length = batch.history + batch.steps, starts = take.frames - length + 1;
+  for (std::size_t b = 0; b < batch.batch; ++b) {
+    const std::size_t first = (b * batch.steps) % starts;
+    batch.inputs.insert(batch.inputs.end(), take.inputs.begin() + first * kInputDim,
+                        take.inputs.begin() + (first + length) * kInputDim);
+    batch.targets.insert(batch.targets.end(),
+                         take.outputs.begin() + (first + batch.history) * kOutputDim,
+                         take.outputs.begin() + (first + length) * kOutputDim);
+  }
+  return batch;
 }
 
 } // namespace
 
 int runBenchSynth(const std::vector<std::string>& args) {
   CommandLine cmd(
-      "twh bench synth [--seconds S] [--preset paper|small] [--threads N] [--train-steps N]",
-      "Inference speed of each architecture on a take of S seconds (default 600: 6,000\n"
-      "frames at 10 fps of normalised inputs), as times faster than real time, next to the\n"
-      "matrix-multiply rate measured in the same run; then training throughput in frames\n"
-      "per second (one warm-up step, then --train-steps timed Adam steps on one batch).",
-      {{"seconds", "S", "take length, 10 to 7200 (default 600)"},
+      "twh bench synth [--seconds S] [--preset paper|small] [--threads N] [--train-steps N] "
+      "[--exact]",
+      "Inference speed of each architecture on a generated demo take of S seconds (default\n"
+      "600: the TWH skeleton at 90 fps and its voice, through the model pipeline to 6,000\n"
+      "frames at 10 fps), as times faster than real time, next to the matrix-multiply rate\n"
+      "measured in the same run; then training throughput in frames per second (one warm-up\n"
+      "step, then --train-steps timed Adam steps on one batch of the take's windows).",
+      {{"seconds", "S", "take length, 20 to 7200 (default 600)"},
        {"preset", "P", "paper (default) or small"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
-       {"train-steps", "N", "timed training steps per model, 0 to 100 (default 2)"}});
+       {"train-steps", "N", "timed training steps per model, 0 to 100 (default 2)"},
+       {"exact", "", "the VRNN samples frame after frame (see twh synth --help)"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   std::string error;
   double seconds = 600, trainSteps = 2, threadsWanted = 0;
-  if (cmd.has("seconds") && !(seconds = cmd.number("seconds", 10, 7200, error).value_or(0)))
+  if (cmd.has("seconds") && !(seconds = cmd.number("seconds", 20, 7200, error).value_or(0)))
     return failUsage(error);
   if (cmd.has("threads") && !(threadsWanted = cmd.number("threads", 1, 64, error).value_or(0)))
     return failUsage(error);
@@ -55,27 +101,26 @@ int runBenchSynth(const std::vector<std::string>& args) {
   const int threads = configureThreads(int(threadsWanted));
   const double gflops = measureMatmulGflops(2000, 3);
   std::printf("threads %d, matmul 2000^3: %.1f GFLOP/s\n", threads, gflops);
-  const auto frames = std::size_t(seconds * 10.0);
-  std::mt19937 random(1);
-  const std::vector<float> inputs = normalNoise(frames * 184, random);
+  const auto prepareStart = std::chrono::steady_clock::now();
+  const auto take = benchTake(seconds);
+  if (!take) return failUsage(take.error().text());
+  std::printf("demo take: %.0f s, %zu frames at 10 fps (generated and featurised in %.1f s)\n",
+              seconds, take->frames, secondsSince(prepareStart));
+  std::fflush(stdout);
   double slowest = 1e30;
   for (Architecture arch : {Architecture::Tcn, Architecture::Lstm, Architecture::Vrnn}) {
     const ModelSpec spec = makeModelSpec(arch, *preset);
     auto model = createFingerModel(spec, 1);
-    model->synthesize({inputs.data(), 20 * 184}, 20, 1); // warm-up
+    model->setExactRecurrence(cmd.has("exact"));
+    model->synthesize({take->inputs.data(), 20 * kInputDim}, 20, 1); // warm-up
     const auto start = std::chrono::steady_clock::now();
-    model->synthesize(inputs, frames, 1);
+    model->synthesize(take->inputs, take->frames, 1);
     const double ratio = seconds / secondsSince(start);
     slowest = std::min(slowest, ratio);
     std::printf("%-5s %-6s %10zu parameters  synth %8.1fx real time", architectureName(arch),
                 presetName(*preset), model->parameterCount(), ratio);
     if (trainSteps > 0) {
-      TrainBatch batch;
-      batch.batch = std::size_t(spec.batchSize);
-      batch.steps = std::size_t(spec.trainSteps);
-      batch.history = model->historyFrames();
-      batch.inputs = normalNoise(batch.batch * (batch.history + batch.steps) * 184, random);
-      batch.targets = normalNoise(batch.batch * batch.steps * 136, random);
+      const TrainBatch batch = trainBatch(*take, *model);
       model->trainStep(batch, 1.0);
       const auto trainStart = std::chrono::steady_clock::now();
       for (int s = 0; s < int(trainSteps); ++s)

@@ -3,6 +3,9 @@
 add_executable(twh-ml
   main.cpp
   BenchSynthCommand.cpp
+  CommonOptions.cpp
+  EvalCommand.cpp
+  LocalRanks.cpp
   ModelCommand.cpp
   SynthCommand.cpp
   Threads.cpp

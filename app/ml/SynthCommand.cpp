@@ -13,37 +13,34 @@ namespace twh::cli {
 int runSynth(const std::vector<std::string>& args) {
   CommandLine cmd(
       "twh synth --model FILE --bvh TAKE.bvh [--wav TAKE.wav] --out OUT.bvh [--seed N] [--threads "
-      "N]",
+      "N] [--exact]",
       "Replaces the finger rotations of a take by the model's synthesis (from the upper body\n"
       "and, with --wav, the voice) and writes the result; every other channel is copied\n"
-      "exactly. The VRNN samples with --seed (same seed, same fingers).",
+      "exactly. The VRNN samples with --seed (same seed, same fingers), as overlapping\n"
+      "segments of the take run side by side (each with a warm-up of one training window),\n"
+      "or with --exact frame after frame over the whole take (several times slower).",
       {{"model", "FILE", "trained model (.twhm)"},
        {"bvh", "FILE", "the take's motion"},
        {"wav", "FILE", "the take's audio (without it the voice inputs are silent)"},
        {"out", "FILE", "BVH to write"},
        {"seed", "N", "VRNN sampling seed (default 1)"},
-       {"threads", "N", "compute threads, 1 to 64 (default 2)"}});
+       {"threads", "N", "compute threads, 1 to 64 (default 2)"},
+       {"exact", "", "VRNN: sample frame after frame over the whole take"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   for (const char* required : {"model", "bvh", "out"})
     if (!cmd.has(required))
       return failUsage(std::string("synth needs --") + required + " (see twh synth --help)");
   std::string error;
-  std::uint64_t seed = 1;
-  if (cmd.has("seed")) {
-    const auto n = cmd.number("seed", 0, 9007199254740992.0, error);
-    if (!n) return failUsage(error);
-    seed = std::uint64_t(*n);
-  }
-  int threads = 0;
-  if (cmd.has("threads")) {
-    const auto n = cmd.number("threads", 1, 64, error);
-    if (!n) return failUsage(error);
-    threads = int(*n);
-  }
-  configureThreads(threads);
+  const auto seedOrNone = seedOption(cmd, error);
+  if (!seedOrNone) return failUsage(error);
+  const std::uint64_t seed = *seedOrNone;
+  const auto threads = threadsOption(cmd, error);
+  if (!threads) return failUsage(error);
+  configureThreads(*threads);
   auto synthesizer = loadModelFile(*cmd.value("model"));
   if (!synthesizer) return failUsage(synthesizer.error().text());
+  synthesizer->model->setExactRecurrence(cmd.has("exact"));
   auto take = loadBvhOrReport(*cmd.value("bvh"));
   if (!take) return 2;
   std::optional<FeatureTrack> audio10;

@@ -1,16 +1,70 @@
 #include "app/cli/CommandLine.h"
+#include "app/ml/LocalRanks.h"
 #include "app/ml/MlCommands.h"
+#include "core/models/DataParallel.h"
 #include "core/models/Trainer.h"
 #include "core/takes/TakeScanner.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 namespace twh::cli {
 
 namespace {
+
+/// --world-size, --rank, --master and --comm-timeout; `error` says what is wrong.
+DataParallelOptions parallelOptions(const CommandLine& cmd, std::string& error) {
+  DataParallelOptions out;
+  const bool any = cmd.has("world-size") || cmd.has("rank") || cmd.has("master");
+  if (any && !(cmd.has("world-size") && cmd.has("rank") && cmd.has("master"))) {
+    error = "a data-parallel process needs all of --world-size, --rank and --master";
+    return out;
+  }
+  if (cmd.has("comm-timeout")) {
+    const auto seconds = cmd.number("comm-timeout", 1, 86400, error);
+    if (!seconds) return out;
+    out.timeout = std::chrono::milliseconds(std::lround(*seconds * 1000));
+  }
+  if (!any) return out;
+  const auto size = cmd.wholeNumber("world-size", 1, 4096, error);
+  if (!size) return out;
+  const auto rank = cmd.wholeNumber("rank", 0, *size - 1, error);
+  if (!rank) return out;
+  const std::string master = *cmd.value("master");
+  const auto colon = master.rfind(':');
+  char* end = nullptr;
+  const long port =
+      colon == std::string::npos ? 0 : std::strtol(master.c_str() + colon + 1, &end, 10);
+  if (colon == std::string::npos || colon == 0 || *end != '\0' || port < 1 || port > 65535) {
+    error = "--master must be HOST:PORT with a port 1 to 65535, not '" + master + "'";
+    return out;
+  }
+  out.worldSize = int(*size);
+  out.rank = int(*rank);
+  out.masterHost = master.substr(0, colon);
+  out.masterPort = int(port);
+  return out;
+}
+
+/// The arguments without --NAME and its value (either "--NAME V" or "--NAME=V").
+std::vector<std::string> withoutOption(const std::vector<std::string>& args,
+                                       const std::string& name) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--" + name) {
+      ++i;
+      continue;
+    }
+    if (args[i].rfind("--" + name + "=", 0) == 0) continue;
+    out.push_back(args[i]);
+  }
+  return out;
+}
 
 std::string duration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
@@ -27,12 +81,18 @@ std::string duration(double seconds) {
 int runTrain(const std::vector<std::string>& args) {
   CommandLine cmd(
       "twh train --arch tcn|lstm|vrnn --data DIR --out FILE [--preset paper|small] [--epochs N]\n"
-      "          [--seed N] [--threads N] [--cache DIR]",
+      "          [--seed N] [--threads N] [--cache DIR] [--ik-weight W] [--checkpoint FILE]\n"
+      "          [--resume] [--max-steps N] [--nproc N | --world-size N --rank R --master H:P]",
       "Trains a finger-synthesis model on every take in DIR (scanned as twh scan does) with\n"
       "Adam, learning rate 1e-3, on batches of windows at 10 fps. Takes are split into\n"
       "training and validation by take; the epoch with the best validation loss is kept.\n"
       "Takes without finger capture are skipped with a note. Features are cached per take\n"
-      "(default DIR/.twh-cache), so later runs start at once. Same seed, same model.",
+      "(default DIR/.twh-cache), so later runs start at once. Same seed, same model.\n"
+      "A checkpoint (default OUT.checkpoint) is written after every epoch and every few\n"
+      "minutes; --resume continues from it exactly, and refuses when the options or the\n"
+      "data differ. Data parallel: N processes (--nproc N on this machine, or one\n"
+      "--world-size N --rank R --master HOST:PORT process per machine) each train on\n"
+      "their slice of every batch; gradients are summed over c10d Gloo every step.",
       {{"arch", "A", "tcn, lstm or vrnn"},
        {"data", "DIR", "folder of takes (BVH + WAV)"},
        {"out", "FILE", "model file to write (.twhm)"},
@@ -40,7 +100,18 @@ int runTrain(const std::vector<std::string>& args) {
        {"epochs", "N", "passes over the training takes, 1 to 100000 (default 20)"},
        {"seed", "N", "seed of initialisation, split and batches (default 1)"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
-       {"cache", "DIR", "feature cache folder (default DIR/.twh-cache)"}});
+       {"cache", "DIR", "feature cache folder (default DIR/.twh-cache)"},
+       {"ik-weight", "W",
+        "tcn: add W x mean squared fingertip error (cm^2, wrist frame) to the loss (default 0)"},
+       {"checkpoint", "FILE", "training state to write and resume from (default OUT.checkpoint)"},
+       {"checkpoint-minutes", "M", "also checkpoint every M minutes within an epoch (default 10)"},
+       {"resume", "", "continue from the checkpoint (same options and data)"},
+       {"max-steps", "N", "stop after N optimiser steps in all, resumed ones included"},
+       {"nproc", "N", "run N data-parallel processes on this machine, 2 to 64"},
+       {"world-size", "N", "processes in a data-parallel job, 1 to 4096"},
+       {"rank", "R", "this process's rank in the job, 0 to N-1 (rank 0 writes the files)"},
+       {"master", "HOST:PORT", "where rank 0 serves the rendezvous (every rank gives the same)"},
+       {"comm-timeout", "S", "seconds a rank waits for the others before failing (default 60)"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   for (const char* required : {"arch", "data", "out"})
@@ -59,16 +130,46 @@ int runTrain(const std::vector<std::string>& args) {
     if (!epochs) return failUsage(error);
     options.epochs = int(*epochs);
   }
-  if (cmd.has("seed")) {
-    const auto seed = cmd.number("seed", 0, 9007199254740992.0, error);
-    if (!seed) return failUsage(error);
-    options.seed = std::uint64_t(*seed);
+  const auto seed = seedOption(cmd, error);
+  if (!seed) return failUsage(error);
+  options.seed = *seed;
+  if (cmd.has("ik-weight")) {
+    const auto weight = cmd.number("ik-weight", 0, 1e6, error);
+    if (!weight) return failUsage(error);
+    if (*weight > 0 && options.architecture != Architecture::Tcn)
+      return failUsage("--ik-weight is for --arch tcn (the fingertip loss of the main paper)");
+    options.ikWeight = *weight;
   }
-  int threads = 0;
-  if (cmd.has("threads")) {
-    const auto n = cmd.number("threads", 1, 64, error);
+  const auto threadsOrNone = threadsOption(cmd, error);
+  if (!threadsOrNone) return failUsage(error);
+  int threads = *threadsOrNone;
+  options.checkpoint = cmd.value("checkpoint").value_or(*cmd.value("out") + ".checkpoint");
+  options.resume = cmd.has("resume");
+  if (cmd.has("checkpoint-minutes")) {
+    const auto minutes = cmd.number("checkpoint-minutes", 0.01, 100000, error);
+    if (!minutes) return failUsage(error);
+    options.checkpointMinutes = *minutes;
+  }
+  if (cmd.has("max-steps")) {
+    const auto steps = cmd.wholeNumber("max-steps", 1, 1000000000000ull, error);
+    if (!steps) return failUsage(error);
+    options.maxSteps = std::size_t(*steps);
+  }
+  auto parallel = parallelOptions(cmd, error);
+  if (!error.empty()) return failUsage(error);
+  if (cmd.has("nproc")) {
+    const auto n = cmd.wholeNumber("nproc", 2, 64, error);
     if (!n) return failUsage(error);
-    threads = int(*n);
+    if (cmd.has("world-size") || cmd.has("rank") || cmd.has("master"))
+      return failUsage("--nproc starts its own ranks: leave out --world-size, --rank and --master");
+    std::vector<std::string> rankArgs = withoutOption(args, "nproc");
+    if (!cmd.has("threads")) {
+      rankArgs.push_back("--threads");
+      rankArgs.push_back(
+          std::to_string(std::max(1, int(std::thread::hardware_concurrency()) / int(*n))));
+    }
+    return runLocalRanks(int(*n), rankArgs,
+                         std::chrono::duration<double>(parallel.timeout).count() + 30.0);
   }
   const std::filesystem::path data = *cmd.value("data");
   options.cacheFolder =
@@ -87,17 +188,46 @@ int runTrain(const std::vector<std::string>& args) {
       takes.push_back({p.bvh, p.wav});
     }
   threads = configureThreads(threads);
-  std::cerr << "training " << architectureName(options.architecture) << " ("
+  const bool distributed = cmd.has("world-size");
+  const std::string who = distributed ? "rank " + std::to_string(parallel.rank) + "  " : "";
+  std::cerr << who << "training " << architectureName(options.architecture) << " ("
             << presetName(options.preset) << ") on " << takes.size() << " participant takes, "
-            << options.epochs << " epochs, " << threads << " threads\n";
-  options.note = [](const std::string& text) { std::cerr << "note: " << text << "\n"; };
-  options.progress = [](const TrainProgress& p) {
-    if (!p.epochDone) return;
-    std::fprintf(stderr, "epoch %d/%d  train %.4f  validation %.4f  eta %s\n", p.epoch, p.epochs,
-                 p.trainLoss, p.validationLoss, duration(p.etaSeconds).c_str());
+            << options.epochs << " epochs, " << threads << " threads"
+            << (distributed ? ", " + std::to_string(parallel.worldSize) + " processes" : "")
+            << "\n";
+  std::unique_ptr<DataParallel> job;
+  if (distributed) {
+    auto joined = DataParallel::connect(parallel);
+    if (!joined) return failUsage(joined.error().text());
+    job = std::move(*joined);
+    options.parallel = job.get();
+  }
+  options.note = [who](const std::string& text) { std::cerr << who << "note: " << text << "\n"; };
+  auto lastLine = std::chrono::steady_clock::now();
+  options.progress = [&](const TrainProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (p.epochDone)
+      std::fprintf(stderr,
+                   "%sepoch %d/%d  step %zu  train %.4f  validation %.4f  %.0f frames/s  "
+                   "comm %.1fs  eta %s\n",
+                   who.c_str(), p.epoch, p.epochs, p.step, p.trainLoss, p.validationLoss,
+                   p.framesPerSecond, p.communicationSeconds, duration(p.etaSeconds).c_str());
+    else if (now - lastLine >= std::chrono::seconds(10))
+      std::fprintf(stderr,
+                   "%sstep %zu  epoch %d/%d  batch %zu/%zu  train %.4f  %.0f frames/s  "
+                   "comm %.1fs  eta %s\n",
+                   who.c_str(), p.step, p.epoch, p.epochs, p.batch, p.batches, p.trainLoss,
+                   p.framesPerSecond, p.communicationSeconds, duration(p.etaSeconds).c_str());
+    else
+      return;
+    lastLine = now;
   };
   auto trained = trainFingerModel(takes, options);
   if (!trained) return failUsage(trained.error().text());
+  if (distributed && parallel.rank != 0) {
+    std::cerr << who << "done\n";
+    return 0;
+  }
   auto summary = nlohmann::ordered_json::parse(trained->trainingJson);
   summary["data"] = std::filesystem::absolute(data).lexically_normal().string();
   summary["threads"] = threads;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <malloc.h>
 #include <unistd.h>
 
 namespace {
@@ -17,6 +18,8 @@ constexpr std::array kCommands = {
                       twh::cli::runModel},
     twh::cli::Command{"synth", "synthesize the fingers of a take with a trained model",
                       twh::cli::runSynth},
+    twh::cli::Command{"eval", "compare models and baselines with captured fingers on a folder",
+                      twh::cli::runEval},
     twh::cli::Command{"bench", "bench synth: inference and training speed of the models", nullptr},
 };
 
@@ -38,6 +41,13 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     execv("/proc/self/exe", argv);
   }
+  // Training frees and reallocates weight-sized tensors (gradients, Adam's temporaries) on
+  // every step. glibc would serve them by mmap and hand them back to the kernel, so every
+  // new one page-faults in again (build-stack.md: ~35% of a VRNN step): serve every block
+  // from the heap, grow it 64 MB at a time and never trim it.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TOP_PAD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (argc < 2) return printHelp(), 2;
   if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) return printHelp(), 0;
   const std::vector<std::string> args(argv + 2, argv + argc);

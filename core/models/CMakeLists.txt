@@ -2,11 +2,20 @@
 # architecture files and TorchModel.cpp (each such file costs ~20 s and 1.25 GB to compile);
 # everything else here, and every user of the module, sees the torch-free FingerModel.h.
 find_package(Torch REQUIRED)
+# For twh-studio's About box, which must not include torch headers to know it.
+set(TWH_TORCH_VERSION "${Torch_VERSION}" CACHE INTERNAL "the libtorch version built against")
+
+# The model file format and model specs without libtorch (the model-file fuzzer links it).
+add_library(twh_model_file STATIC ModelFileFormat.cpp ModelSpec.cpp)
+target_include_directories(twh_model_file PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(twh_model_file PUBLIC twh_synthesis PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(twh_models STATIC
+  CheckpointFile.cpp
+  DataParallel.cpp
   FingerModel.cpp
+  FingertipTraining.cpp
   ModelFile.cpp
-  ModelSpec.cpp
   Synthesize.cpp
   Trainer.cpp
   TorchModel.cpp
@@ -15,4 +24,6 @@ add_library(twh_models STATIC
   VrnnModel.cpp
 )
 target_include_directories(twh_models PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(twh_models PUBLIC twh_synthesis PRIVATE twh_io nlohmann_json::nlohmann_json torch ${CMAKE_DL_LIBS})
+target_link_libraries(twh_models PUBLIC twh_model_file twh_synthesis PRIVATE twh_io nlohmann_json::nlohmann_json torch ${CMAKE_DL_LIBS})
+# c10d's Gloo process group (libtorch's, headers from libgloo-dev) for data-parallel training.
+set_source_files_properties(DataParallel.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)

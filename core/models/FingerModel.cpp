@@ -11,6 +11,11 @@ std::size_t FingerModel::parameterCount() {
   return total;
 }
 
+std::optional<std::string> FingerModel::useFingertipLoss(const FingertipLoss&) {
+  return std::string("the fingertip-position loss is for the TCN only, not ") +
+         architectureName(spec().architecture);
+}
+
 std::unique_ptr<FingerModel> createFingerModel(const ModelSpec& spec, std::uint64_t seed) {
   switch (spec.architecture) {
   case Architecture::Tcn:

@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -13,6 +15,8 @@
 // talks to models through this header; only the architecture files include libtorch.
 
 namespace twh {
+
+struct FingertipLoss; // FingertipLoss.h
 
 /// One named parameter tensor of a model: its shape and its contiguous float storage,
 /// owned by the model (valid while the model lives; writing to it changes the model).
@@ -32,7 +36,29 @@ struct TrainBatch {
   std::size_t history = 0;
   std::vector<float> inputs;  ///< batch * (history + steps) * inputDim
   std::vector<float> targets; ///< batch * steps * outputDim
+  /// Multiplies the loss before the backward pass: a process's share of a global batch
+  /// in data-parallel training (1 otherwise). The returned losses are not multiplied.
+  double lossWeight = 1.0;
 };
+
+/// Adam's state of one parameter (in parameters() order): steps taken and both moments.
+struct AdamMoments {
+  std::int64_t step = 0;
+  std::vector<float> expAvg;
+  std::vector<float> expAvgSq;
+};
+
+/// What training needs beyond the parameters to continue exactly where it stopped:
+/// Adam's state (empty before the first step) and libtorch's CPU random generator
+/// (the VRNN's training noise), as the generator's opaque bytes.
+struct OptimizerState {
+  std::vector<AdamMoments> adam;
+  std::string random;
+};
+
+/// Called by trainStep between the backward pass and Adam's step with a view of every
+/// gradient (parameters() order); data-parallel training sums them over processes.
+using GradientHook = std::function<void(const std::vector<ParameterView>& gradients)>;
 
 /// Losses of one batch: mse of the outputs (normalised units), kl the VRNN's KL term per
 /// output value (0 for the others), total what is minimised: mse + klWeight * kl.
@@ -60,17 +86,37 @@ public:
   /// from the prior with a generator seeded by `seed`: same seed, same outputs).
   virtual std::vector<float> synthesize(std::span<const float> inputs, std::size_t frames,
                                         std::uint64_t seed) = 0;
+  /// With true, a model whose recurrence feeds on its own samples (the VRNN) runs frame after
+  /// frame over the whole take (exact and slow) instead of as overlapping segments in one
+  /// batch (the default, VrnnModel.cpp); the other models ignore it.
+  void setExactRecurrence(bool exact) { exactRecurrence_ = exact; }
 
   /// One Adam step (learning rate 1e-3) on a batch; returns the losses before the step.
   virtual TrainLoss trainStep(const TrainBatch& batch, double klWeight) = 0;
   /// The losses of a batch without training (VRNN: z at the posterior mean).
   virtual TrainLoss evaluate(const TrainBatch& batch, double klWeight) = 0;
 
+  /// A copy of Adam's state and the training random generator, for checkpoints.
+  virtual OptimizerState optimizerState() = 0;
+  /// Restores what optimizerState() returned; refuses (with the reason) moments whose
+  /// count or sizes differ from this model's parameters.
+  virtual std::optional<std::string> restoreOptimizerState(const OptimizerState& state) = 0;
+  /// Installs (or with an empty function removes) the hook trainStep calls on gradients.
+  void setGradientHook(GradientHook hook) { gradientHook_ = std::move(hook); }
+  /// Adds the fingertip-position loss to every later training and validation loss (its
+  /// term is included in TrainLoss::mse and total). Only the TCN has it: the others
+  /// refuse, with the reason.
+  virtual std::optional<std::string> useFingertipLoss(const FingertipLoss& loss);
+
 protected:
   explicit FingerModel(ModelSpec spec) : spec_(spec) {}
+  const GradientHook& gradientHook() const { return gradientHook_; }
+  bool exactRecurrence() const { return exactRecurrence_; }
 
 private:
   ModelSpec spec_;
+  GradientHook gradientHook_;
+  bool exactRecurrence_ = false;
 };
 
 /// A freshly initialised model of `spec`; the weights depend only on spec and seed.

@@ -1,4 +1,5 @@
 #include "core/models/Architectures.h"
+#include "core/models/FingertipLoss.h"
 #include "core/models/TorchModel.h"
 
 namespace twh {
@@ -37,6 +38,100 @@ struct TcnNetImpl : torch::nn::Module {
 };
 TORCH_MODULE(TcnNet);
 
+/// Hamilton product of quaternion tensors (..., 4) stored (w, x, y, z).
+torch::Tensor quatMultiply(const torch::Tensor& a, const torch::Tensor& b) {
+  const auto aw = a.select(-1, 0), ax = a.select(-1, 1), ay = a.select(-1, 2), az = a.select(-1, 3);
+  const auto bw = b.select(-1, 0), bx = b.select(-1, 1), by = b.select(-1, 2), bz = b.select(-1, 3);
+  return torch::stack({aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+                       aw * by - ax * bz + ay * bw + az * bx,
+                       aw * bz + ax * by - ay * bx + az * bw},
+                      -1);
+}
+
+/// Vectors v (..., 3) rotated by unit quaternions q (..., 4): v + w t + u x t, t = 2 u x v.
+torch::Tensor quatRotate(const torch::Tensor& q, const torch::Tensor& v) {
+  const torch::Tensor u = q.slice(-1, 1, 4);
+  const torch::Tensor w = v.expand_as(u);
+  const torch::Tensor t = 2.0 * torch::cross(u, w, -1);
+  return w + q.slice(-1, 0, 1) * t + torch::cross(u, t, -1);
+}
+
+/// FingertipLoss as tensors: decodes normalised outputs to fingertip positions in the wrist
+/// frame the way decodeFingerRotations and fingertipPositions do, differentiably.
+class FingertipKinematics {
+public:
+  explicit FingertipKinematics(const FingertipLoss& loss) : weight_(loss.weight) {
+    const auto values = std::int64_t(kFingerValueDim);
+    mean_ = torch::tensor(
+        std::vector<float>(loss.outputs.mean.begin(), loss.outputs.mean.begin() + values));
+    std_ = torch::tensor(
+        std::vector<float>(loss.outputs.std.begin(), loss.outputs.std.begin() + values));
+    axes_ = vectors(std::span(loss.axes));
+    joints_ = vectors(std::span(loss.chains.joints));
+    tips_ = vectors(std::span(loss.chains.tips));
+  }
+
+  double weight() const { return weight_; }
+
+  /// Normalised outputs (..., >= kFingerValueDim) -> fingertips (..., kFingertipCount, 3).
+  torch::Tensor fingertips(const torch::Tensor& normalised) const {
+    const torch::Tensor values =
+        normalised.slice(-1, 0, std::int64_t(kFingerValueDim)) * std_ + mean_;
+    std::vector<torch::Tensor> tips;
+    for (std::int64_t hand = 0; hand < 2; ++hand) {
+      const std::int64_t base = hand * std::int64_t(kHandValueDim);
+      const auto proximalCount = std::int64_t(kProximalFingers.size());
+      const auto distalCount = std::int64_t(kDistalFingers.size());
+      std::vector<std::int64_t> shape(values.sizes().begin(), values.sizes().end() - 1);
+      shape.insert(shape.end(), {proximalCount, 4});
+      torch::Tensor proximal = values.slice(-1, base, base + 4 * proximalCount).reshape(shape);
+      proximal = proximal / proximal.norm(2, -1, true).clamp_min(1e-8);
+      const torch::Tensor half =
+          0.5 * values.slice(-1, base + 4 * proximalCount, base + 4 * proximalCount + distalCount)
+                    .unsqueeze(-1);
+      const torch::Tensor distal =
+          torch::cat({torch::cos(half), torch::sin(half) * axes_.slice(0, hand * distalCount,
+                                                                       (hand + 1) * distalCount)},
+                     -1);
+      std::array<torch::Tensor, 16> rotation;
+      for (std::size_t k = 0; k < kProximalFingers.size(); ++k)
+        rotation[std::size_t(kProximalFingers[k])] = proximal.select(-2, std::int64_t(k));
+      for (std::size_t k = 0; k < kDistalFingers.size(); ++k)
+        rotation[std::size_t(kDistalFingers[k])] = distal.select(-2, std::int64_t(k));
+      for (std::size_t c = 0; c < kChainFirst.size(); ++c) {
+        torch::Tensor orientation, position;
+        for (int k = kChainFirst[c]; k <= kChainLast[c]; ++k) {
+          const torch::Tensor offset = joints_[hand * 16 + k];
+          position = orientation.defined()
+                         ? position + quatRotate(orientation, offset)
+                         : offset.expand_as(rotation[std::size_t(k)].slice(-1, 1, 4));
+          orientation = orientation.defined() ? quatMultiply(orientation, rotation[std::size_t(k)])
+                                              : rotation[std::size_t(k)];
+        }
+        const std::int64_t tip = hand * std::int64_t(kChainFirst.size()) + std::int64_t(c);
+        tips.push_back(position + quatRotate(orientation, tips_[tip]));
+      }
+    }
+    return torch::stack(tips, -2);
+  }
+
+  /// Mean over fingertips and frames of the squared distance (cm^2).
+  torch::Tensor loss(const torch::Tensor& outputs, const torch::Tensor& targets) const {
+    return (fingertips(outputs) - fingertips(targets)).pow(2).sum(-1).mean();
+  }
+
+private:
+  template <std::size_t N> static torch::Tensor vectors(std::span<const glm::dvec3, N> values) {
+    std::vector<float> flat;
+    for (const glm::dvec3& v : values)
+      flat.insert(flat.end(), {float(v.x), float(v.y), float(v.z)});
+    return torch::tensor(flat).reshape({std::int64_t(N), 3});
+  }
+
+  double weight_;
+  torch::Tensor mean_, std_, axes_, joints_, tips_;
+};
+
 class TcnModel final : public TorchFingerModel {
 public:
   TcnModel(const ModelSpec& spec, std::uint64_t seed)
@@ -45,6 +140,15 @@ public:
   }
 
   std::size_t historyFrames() const override { return kReceptiveField - 1; }
+
+  std::optional<std::string> useFingertipLoss(const FingertipLoss& loss) override {
+    if (!(loss.weight > 0.0)) return "the fingertip-loss weight must be positive";
+    if (loss.outputs.dim() != kOutputDim)
+      return "the fingertip loss needs the " + std::to_string(kOutputDim) +
+             "-value output normalisation";
+    fingertips_.emplace(loss);
+    return std::nullopt;
+  }
 
   std::vector<float> synthesize(std::span<const float> inputs, std::size_t frames,
                                 std::uint64_t) override {
@@ -62,11 +166,14 @@ protected:
   std::array<torch::Tensor, 2> losses(const torch::Tensor& inputs, const torch::Tensor& targets,
                                       bool) override {
     const torch::Tensor y = net_->forward(inputs.transpose(1, 2)).transpose(1, 2);
-    return {torch::mse_loss(y, targets), torch::zeros({})};
+    torch::Tensor loss = torch::mse_loss(y, targets);
+    if (fingertips_) loss = loss + fingertips_->weight() * fingertips_->loss(y, targets);
+    return {loss, torch::zeros({})};
   }
 
 private:
   TcnNet net_;
+  std::optional<FingertipKinematics> fingertips_;
 };
 
 } // namespace

@@ -1,6 +1,8 @@
 #include "core/models/TorchModel.h"
 
+#include <ATen/CPUGeneratorImpl.h>
 #include <chrono>
+#include <cstring>
 #include <dlfcn.h>
 
 namespace twh {
@@ -44,14 +46,90 @@ TrainLoss TorchFingerModel::run(const TrainBatch& batch, double klWeight, bool t
   torch::Tensor total = mse + klWeight * kl;
   TrainLoss loss{total.item<double>(), mse.item<double>(), kl.item<double>()};
   if (training) {
-    if (!adam_)
-      adam_ = std::make_unique<torch::optim::Adam>(module().parameters(),
-                                                   torch::optim::AdamOptions(1e-3));
-    adam_->zero_grad();
-    total.backward();
-    adam_->step();
+    adam().zero_grad();
+    (batch.lossWeight == 1.0 ? total : total * batch.lossWeight).backward();
+    if (gradientHook()) {
+      std::vector<ParameterView> gradients;
+      for (auto& item : module().named_parameters(true)) {
+        torch::Tensor& grad = item.value().mutable_grad();
+        if (!grad.defined()) grad = torch::zeros_like(item.value());
+        gradients.push_back({item.key(),
+                             {grad.sizes().begin(), grad.sizes().end()},
+                             grad.data_ptr<float>(),
+                             std::size_t(grad.numel())});
+      }
+      gradientHook()(gradients);
+    }
+    adam().step();
   }
   return loss;
+}
+
+torch::optim::Adam& TorchFingerModel::adam() {
+  if (!adam_)
+    adam_ = std::make_unique<torch::optim::Adam>(module().parameters(),
+                                                 torch::optim::AdamOptions(1e-3));
+  return *adam_;
+}
+
+namespace {
+
+std::vector<float> copyOut(const torch::Tensor& t) {
+  const torch::Tensor c = t.contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+} // namespace
+
+OptimizerState TorchFingerModel::optimizerState() {
+  OptimizerState out;
+  at::Generator generator = at::detail::getDefaultCPUGenerator();
+  std::unique_lock<std::mutex> lock(generator.mutex());
+  const torch::Tensor bytes = generator.get_state();
+  lock.unlock();
+  out.random.assign(reinterpret_cast<const char*>(bytes.data_ptr<std::uint8_t>()),
+                    std::size_t(bytes.numel()));
+  if (!adam_) return out;
+  for (const torch::Tensor& p : module().parameters()) {
+    const auto found = adam_->state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+    if (found == adam_->state().end()) return OptimizerState{{}, out.random};
+    const auto& s = static_cast<const torch::optim::AdamParamState&>(*found->second);
+    out.adam.push_back({s.step(), copyOut(s.exp_avg()), copyOut(s.exp_avg_sq())});
+  }
+  return out;
+}
+
+std::optional<std::string> TorchFingerModel::restoreOptimizerState(const OptimizerState& state) {
+  const std::vector<torch::Tensor> params = module().parameters();
+  if (!state.adam.empty() && state.adam.size() != params.size())
+    return "Adam state for " + std::to_string(state.adam.size()) + " parameters, the model has " +
+           std::to_string(params.size());
+  for (std::size_t i = 0; i < state.adam.size(); ++i)
+    if (state.adam[i].expAvg.size() != std::size_t(params[i].numel()) ||
+        state.adam[i].expAvgSq.size() != std::size_t(params[i].numel()) || state.adam[i].step < 1)
+      return "Adam state of parameter " + std::to_string(i) + " does not fit its tensor";
+  torch::Tensor bytes = torch::empty({std::int64_t(state.random.size())}, torch::kUInt8);
+  std::memcpy(bytes.data_ptr<std::uint8_t>(), state.random.data(), state.random.size());
+  try {
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    generator.set_state(bytes);
+  } catch (const c10::Error&) {
+    return "the random generator state is not libtorch's CPU generator state";
+  }
+  adam_.reset();
+  for (std::size_t i = 0; i < state.adam.size(); ++i) {
+    auto moments = std::make_unique<torch::optim::AdamParamState>();
+    moments->step(state.adam[i].step);
+    moments->exp_avg(
+        torch::from_blob(const_cast<float*>(state.adam[i].expAvg.data()), params[i].sizes())
+            .clone());
+    moments->exp_avg_sq(
+        torch::from_blob(const_cast<float*>(state.adam[i].expAvgSq.data()), params[i].sizes())
+            .clone());
+    adam().state()[c10::guts::to_string(params[i].unsafeGetTensorImpl())] = std::move(moments);
+  }
+  return std::nullopt;
 }
 
 TrainLoss TorchFingerModel::trainStep(const TrainBatch& batch, double klWeight) {

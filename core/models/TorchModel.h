@@ -17,6 +17,8 @@ public:
   std::vector<ParameterView> parameters() override;
   TrainLoss trainStep(const TrainBatch& batch, double klWeight) override;
   TrainLoss evaluate(const TrainBatch& batch, double klWeight) override;
+  OptimizerState optimizerState() override;
+  std::optional<std::string> restoreOptimizerState(const OptimizerState& state) override;
 
 protected:
   using FingerModel::FingerModel;
@@ -35,6 +37,7 @@ protected:
 
 private:
   TrainLoss run(const TrainBatch& batch, double klWeight, bool training);
+  torch::optim::Adam& adam();
   std::unique_ptr<torch::optim::Adam> adam_;
 };
 

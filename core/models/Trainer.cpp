@@ -1,16 +1,26 @@
 #include "core/models/Trainer.h"
 
+#include "core/models/CheckpointFile.h"
+#include "core/models/Checksum.h"
+#include "core/models/DataParallel.h"
+#include "core/models/FingertipTraining.h"
 #include "core/synthesis/FeatureCache.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 namespace twh {
 
 namespace {
 
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
 constexpr std::size_t kTakesPerGroup = 16;
 
 /// A take ready for windows: normalised inputs and normalised 136-value targets.
@@ -20,16 +30,48 @@ struct PreparedTake {
   std::vector<float> targets;
 };
 
+/// A training window: a take of the current group (index into it) and its first target.
 struct Window {
   std::size_t take;
   std::size_t start;
+};
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string randomText(const std::mt19937_64& random) {
+  std::ostringstream out;
+  out << random;
+  return out.str();
+}
+
+std::string_view floatBytes(const float* data, std::size_t count) {
+  return {reinterpret_cast<const char*>(data), count * sizeof(float)};
+}
+
+/// Where training stands: everything a checkpoint holds besides tensors.
+struct Position {
+  int epoch = 1;           ///< the epoch in progress (or next to start)
+  std::size_t batch = 0;   ///< batches of it done
+  std::size_t steps = 0;   ///< optimiser steps since the start
+  std::string epochRandom; ///< the shuffling generator at the start of `epoch`
+  double lossSum = 0.0, mseSum = 0.0;
+  std::size_t lossCount = 0;
+  Json trainLosses = Json::array(), trainMse = Json::array(), validationLosses = Json::array();
+  double best = std::numeric_limits<double>::infinity();
+  int bestEpoch = 0;
+  int warmupEpochs = 1;
+  double seconds = 0.0; ///< of training before this run
 };
 
 class Trainer {
 public:
   Trainer(const std::vector<TrainingTake>& takes, const TrainOptions& options)
       : takes_(takes), options_(options), cache_(options.cacheFolder),
-        spec_(makeModelSpec(options.architecture, options.preset)) {}
+        spec_(makeModelSpec(options.architecture, options.preset)),
+        rank_(options.parallel ? options.parallel->rank() : 0),
+        worldSize_(options.parallel ? options.parallel->worldSize() : 1) {}
 
   Result<FingerSynthesizer> run();
 
@@ -38,10 +80,28 @@ private:
     return cache_.load(takes_[take].bvh, takes_[take].wav);
   }
   Result<PreparedTake> prepare(std::size_t take) const;
-  TrainBatch makeBatch(const std::vector<PreparedTake>& prepared,
+  Result<Done> splitAndNormalise();
+  TrainBatch makeBatch(const std::vector<std::optional<PreparedTake>>& prepared,
                        std::span<const Window> windows) const;
-  std::vector<Window> windows(const std::vector<PreparedTake>& prepared, std::size_t offset) const;
+  std::vector<Window> windows(const std::vector<std::size_t>& group, std::size_t offset) const;
+  Result<Done> prepareFor(const std::vector<std::size_t>& group, std::span<const Window> windows,
+                          std::vector<std::optional<PreparedTake>>& prepared) const;
   Result<double> validate(FingerModel& model);
+  /// The slice of a global batch of `size` windows this rank trains on.
+  std::pair<std::size_t, std::size_t> slice(std::size_t size) const {
+    return {size * std::size_t(rank_) / std::size_t(worldSize_),
+            size * std::size_t(rank_ + 1) / std::size_t(worldSize_)};
+  }
+  Json optionsJson() const;
+  Json dataJson() const;
+  Result<Done> saveCheckpoint(const Position& position, FingerModel& model,
+                              const std::vector<std::vector<float>>& bestParameters);
+  Result<Done> resume(Position& position, FingerModel& model,
+                      std::vector<std::vector<float>>& bestParameters);
+  Result<Done> communicate(Result<Done> done) {
+    if (!done && !commError_) commError_ = done.error();
+    return done;
+  }
   void note(const std::string& text) const {
     if (options_.note) options_.note(text);
   }
@@ -50,9 +110,15 @@ private:
   const TrainOptions& options_;
   FeatureCache cache_;
   ModelSpec spec_;
+  int rank_, worldSize_;
+  std::vector<std::size_t> frameCount_;
   std::vector<std::size_t> train_, validation_;
+  std::size_t validationCount_ = 0, trainFrames_ = 0;
+  std::mt19937_64 random_;
   std::size_t history_ = 0;
   FingerSynthesizer result_;
+  std::optional<Error> commError_;
+  Clock::time_point started_;
 };
 
 Result<PreparedTake> Trainer::prepare(std::size_t take) const {
@@ -67,18 +133,32 @@ Result<PreparedTake> Trainer::prepare(std::size_t take) const {
   return out;
 }
 
-std::vector<Window> Trainer::windows(const std::vector<PreparedTake>& prepared,
+std::vector<Window> Trainer::windows(const std::vector<std::size_t>& group,
                                      std::size_t offset) const {
   const auto steps = std::size_t(spec_.trainSteps);
   std::vector<Window> out;
-  for (std::size_t t = 0; t < prepared.size(); ++t)
-    for (std::size_t s = std::min(offset, prepared[t].frames); s + steps <= prepared[t].frames;
-         s += steps)
+  for (std::size_t t = 0; t < group.size(); ++t) {
+    const std::size_t frames = frameCount_[group[t]];
+    for (std::size_t s = std::min(offset, frames); s + steps <= frames; s += steps)
       out.push_back({t, s});
+  }
   return out;
 }
 
-TrainBatch Trainer::makeBatch(const std::vector<PreparedTake>& prepared,
+Result<Done> Trainer::prepareFor(const std::vector<std::size_t>& group,
+                                 std::span<const Window> windows,
+                                 std::vector<std::optional<PreparedTake>>& prepared) const {
+  prepared.resize(group.size());
+  for (const Window& w : windows)
+    if (!prepared[w.take]) {
+      auto take = prepare(group[w.take]);
+      if (!take) return take.error();
+      prepared[w.take] = std::move(*take);
+    }
+  return Done{};
+}
+
+TrainBatch Trainer::makeBatch(const std::vector<std::optional<PreparedTake>>& prepared,
                               std::span<const Window> windows) const {
   TrainBatch batch;
   batch.batch = windows.size();
@@ -88,7 +168,7 @@ TrainBatch Trainer::makeBatch(const std::vector<PreparedTake>& prepared,
   batch.inputs.assign(batch.batch * length * kInputDim, 0.0f);
   batch.targets.resize(batch.batch * batch.steps * kOutputDim);
   for (std::size_t b = 0; b < windows.size(); ++b) {
-    const PreparedTake& take = prepared[windows[b].take];
+    const PreparedTake& take = *prepared[windows[b].take];
     for (std::size_t i = 0; i < length; ++i) {
       const std::ptrdiff_t frame =
           std::ptrdiff_t(windows[b].start + i) - std::ptrdiff_t(batch.history);
@@ -103,32 +183,33 @@ TrainBatch Trainer::makeBatch(const std::vector<PreparedTake>& prepared,
 }
 
 Result<double> Trainer::validate(FingerModel& model) {
-  double sum = 0.0;
-  std::size_t count = 0;
+  // Batch k of the validation windows is evaluated by rank k mod worldSize.
+  std::array<double, 2> sumCount{0.0, 0.0};
+  std::size_t index = 0;
+  const auto batchSize = std::size_t(spec_.batchSize);
   for (std::size_t first = 0; first < validation_.size(); first += kTakesPerGroup) {
-    std::vector<PreparedTake> prepared;
-    for (std::size_t i = first; i < std::min(validation_.size(), first + kTakesPerGroup); ++i) {
-      auto take = prepare(validation_[i]);
-      if (!take) return take.error();
-      prepared.push_back(std::move(*take));
-    }
-    const std::vector<Window> all = windows(prepared, 0);
-    for (std::size_t b = 0; b < all.size(); b += std::size_t(spec_.batchSize)) {
-      const std::span<const Window> part(all.data() + b,
-                                         std::min(all.size() - b, std::size_t(spec_.batchSize)));
-      sum += model.evaluate(makeBatch(prepared, part), 1.0).total * double(part.size());
-      count += part.size();
+    const std::vector<std::size_t> group(
+        validation_.begin() + std::ptrdiff_t(first),
+        validation_.begin() + std::ptrdiff_t(std::min(validation_.size(), first + kTakesPerGroup)));
+    const std::vector<Window> all = windows(group, 0);
+    std::vector<std::optional<PreparedTake>> prepared;
+    for (std::size_t b = 0; b < all.size(); b += batchSize, ++index) {
+      if (index % std::size_t(worldSize_) != std::size_t(rank_)) continue;
+      const std::span<const Window> part(all.data() + b, std::min(all.size() - b, batchSize));
+      if (auto done = prepareFor(group, part, prepared); !done) return done.error();
+      sumCount[0] += model.evaluate(makeBatch(prepared, part), 1.0).total * double(part.size());
+      sumCount[1] += double(part.size());
     }
   }
-  return count ? sum / double(count) : 0.0;
+  if (options_.parallel)
+    if (auto done = communicate(options_.parallel->sum(sumCount)); !done) return done.error();
+  return sumCount[1] > 0 ? sumCount[0] / sumCount[1] : 0.0;
 }
 
-Result<FingerSynthesizer> Trainer::run() {
-  const auto started = std::chrono::steady_clock::now();
+Result<Done> Trainer::splitAndNormalise() {
   // Pass 0: fill the cache, keep the takes that carry fingers.
   std::vector<std::size_t> usable;
-  std::size_t frames = 0;
-  std::vector<std::size_t> frameCount(takes_.size(), 0);
+  frameCount_.assign(takes_.size(), 0);
   for (std::size_t t = 0; t < takes_.size(); ++t) {
     auto take = load(t);
     if (!take) return take.error();
@@ -140,26 +221,24 @@ Result<FingerSynthesizer> Trainer::run() {
       note("skipping " + takes_[t].bvh.filename().string() + ": shorter than one training window");
       continue;
     }
-    frameCount[t] = take->frames;
+    frameCount_[t] = take->frames;
     usable.push_back(t);
   }
   if (usable.empty()) return Error{"", 0, "no take with finger capture to train on"};
-  std::mt19937_64 random(options_.seed);
-  std::shuffle(usable.begin(), usable.end(), random);
-  std::size_t validationCount = 0;
+  std::shuffle(usable.begin(), usable.end(), random_);
   if (usable.size() >= 2)
-    validationCount =
+    validationCount_ =
         std::clamp(std::size_t(std::lround(options_.validationFraction * double(usable.size()))),
                    std::size_t(1), usable.size() - 1);
-  validation_.assign(usable.begin(), usable.begin() + std::ptrdiff_t(validationCount));
-  train_.assign(usable.begin() + std::ptrdiff_t(validationCount), usable.end());
+  validation_.assign(usable.begin(), usable.begin() + std::ptrdiff_t(validationCount_));
+  train_.assign(usable.begin() + std::ptrdiff_t(validationCount_), usable.end());
   std::sort(train_.begin(), train_.end());
   if (validation_.empty()) {
     note("only one take with fingers: validating on the training take");
     validation_ = train_;
   }
   for (std::size_t t : train_)
-    frames += frameCount[t];
+    trainFrames_ += frameCount_[t];
 
   // Passes 1 and 2: distal axes, then normalisations, over the training takes.
   DistalAxisEstimator estimator;
@@ -178,103 +257,378 @@ Result<FingerSynthesizer> Trainer::run() {
   }
   result_.inputs = inputStats.build();
   result_.outputs = outputStats.build();
+  return Done{};
+}
+
+Json Trainer::optionsJson() const {
+  return {{"architecture", architectureName(spec_.architecture)},
+          {"preset", presetName(spec_.preset)},
+          {"seed", options_.seed},
+          {"validation_fraction", options_.validationFraction},
+          {"ik_weight", options_.ikWeight},
+          {"world_size", worldSize_},
+          {"global_batch", spec_.batchSize}};
+}
+
+Json Trainer::dataJson() const {
+  const auto list = [&](const std::vector<std::size_t>& takes) {
+    Json out = Json::array();
+    for (std::size_t t : takes)
+      out.push_back({takes_[t].bvh.filename().string(), frameCount_[t]});
+    return out;
+  };
+  std::uint64_t hash = kFnv1aStart;
+  for (const auto* values :
+       {&result_.inputs.mean, &result_.inputs.std, &result_.outputs.mean, &result_.outputs.std})
+    hash =
+        fnv1a(reinterpret_cast<const char*>(values->data()), values->size() * sizeof(float), hash);
+  hash = fnv1a(reinterpret_cast<const char*>(result_.axes.data()), sizeof(result_.axes), hash);
+  return {{"train", list(train_)},
+          {"validation", list(validation_)},
+          {"normalisation_fnv1a", checksumHex(hash)}};
+}
+
+Result<Done> Trainer::saveCheckpoint(const Position& position, FingerModel& model,
+                                     const std::vector<std::vector<float>>& bestParameters) {
+  if (options_.checkpoint.empty() || rank_ != 0) return Done{};
+  const OptimizerState optimizer = model.optimizerState();
+  const std::vector<ParameterView> params = model.parameters();
+  Json state;
+  state["options"] = optionsJson();
+  state["data"] = dataJson();
+  state["epoch"] = position.epoch;
+  state["batch"] = position.batch;
+  state["steps"] = position.steps;
+  state["epoch_random"] = position.epochRandom;
+  state["loss_sum"] = position.lossSum;
+  state["mse_sum"] = position.mseSum;
+  state["loss_count"] = position.lossCount;
+  state["train_loss"] = position.trainLosses;
+  state["train_mse"] = position.trainMse;
+  state["validation_loss"] = position.validationLosses;
+  state["best_epoch"] = position.bestEpoch;
+  state["best_validation_loss"] = position.bestEpoch ? position.best : 0.0;
+  state["kl_warmup_epochs"] = position.warmupEpochs;
+  state["seconds"] = position.seconds + secondsSince(started_);
+  Json adamSteps = Json::array();
+  std::vector<CheckpointBlob> blobs{{"random", optimizer.random}};
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    blobs.push_back({"parameter/" + params[i].name, floatBytes(params[i].data, params[i].count)});
+    if (!bestParameters.empty())
+      blobs.push_back({"best/" + params[i].name,
+                       floatBytes(bestParameters[i].data(), bestParameters[i].size())});
+    if (!optimizer.adam.empty()) {
+      const AdamMoments& m = optimizer.adam[i];
+      adamSteps.push_back(m.step);
+      blobs.push_back({"adam_avg/" + params[i].name, floatBytes(m.expAvg.data(), m.expAvg.size())});
+      blobs.push_back(
+          {"adam_sq/" + params[i].name, floatBytes(m.expAvgSq.data(), m.expAvgSq.size())});
+    }
+  }
+  state["adam_steps"] = adamSteps;
+  return writeCheckpointFile(options_.checkpoint, state.dump(), blobs);
+}
+
+/// The first entry where two take lists differ, for the refusal message.
+std::string firstDifference(const Json& saved, const Json& now) {
+  for (std::size_t i = 0; i < std::max(saved.size(), now.size()); ++i) {
+    const auto show = [](const Json& list, std::size_t k) {
+      return k < list.size() ? list[k][0].get<std::string>() + " (" +
+                                   std::to_string(list[k][1].get<std::size_t>()) + " frames)"
+                             : std::string("nothing");
+    };
+    if (i >= saved.size() || i >= now.size() || saved[i] != now[i])
+      return "take " + std::to_string(i + 1) + " is " + show(saved, i) + " in the checkpoint, " +
+             show(now, i) + " now";
+  }
+  return "";
+}
+
+Result<Done> Trainer::resume(Position& position, FingerModel& model,
+                             std::vector<std::vector<float>>& bestParameters) {
+  const std::string file = options_.checkpoint.string();
+  auto contents = readCheckpointFile(options_.checkpoint);
+  if (!contents) return contents.error();
+  const auto refuse = [&](const std::string& why) -> Result<Done> {
+    return Error{file, 0, "cannot resume: " + why};
+  };
+  try {
+    const Json state = Json::parse(contents->stateJson);
+    const Json options = optionsJson();
+    for (const auto& [key, value] : options.items())
+      if (state.at("options").value(key, Json()) != value)
+        return refuse("the checkpoint was made with " + key + " " +
+                      state.at("options").value(key, Json()).dump() + ", this run has " +
+                      value.dump());
+    const Json data = dataJson();
+    for (const char* part : {"train", "validation"})
+      if (state.at("data").at(part) != data[part])
+        return refuse(std::string("the data differ: ") + part + " " +
+                      firstDifference(state.at("data").at(part), data[part]));
+    if (state.at("data").at("normalisation_fnv1a") != data["normalisation_fnv1a"])
+      return refuse("the data differ: the takes' features give another normalisation");
+    position.epoch = state.at("epoch").get<int>();
+    if (position.epoch - 1 > options_.epochs)
+      return refuse(std::to_string(position.epoch - 1) + " epochs are done, --epochs " +
+                    std::to_string(options_.epochs) + " asks for fewer");
+    position.batch = state.at("batch").get<std::size_t>();
+    position.steps = state.at("steps").get<std::size_t>();
+    position.epochRandom = state.at("epoch_random").get<std::string>();
+    position.lossSum = state.at("loss_sum").get<double>();
+    position.mseSum = state.at("mse_sum").get<double>();
+    position.lossCount = state.at("loss_count").get<std::size_t>();
+    position.trainLosses = state.at("train_loss");
+    position.trainMse = state.at("train_mse");
+    position.validationLosses = state.at("validation_loss");
+    position.bestEpoch = state.at("best_epoch").get<int>();
+    if (position.bestEpoch) position.best = state.at("best_validation_loss").get<double>();
+    position.warmupEpochs = state.at("kl_warmup_epochs").get<int>();
+    position.seconds = state.at("seconds").get<double>();
+    std::istringstream randomState(position.epochRandom);
+    randomState >> random_;
+    if (!randomState) return refuse("the shuffling generator state is damaged");
+
+    const std::vector<ParameterView> params = model.parameters();
+    const Json& adamSteps = state.at("adam_steps");
+    if (!adamSteps.empty() && adamSteps.size() != params.size())
+      return refuse("Adam state for " + std::to_string(adamSteps.size()) + " of " +
+                    std::to_string(params.size()) + " parameters");
+    OptimizerState optimizer;
+    optimizer.random = std::string(contents->blob("random").value_or(""));
+    const auto floats = [&](const std::string& name, std::size_t count,
+                            float* out) -> std::optional<std::string> {
+      const auto bytes = contents->blob(name);
+      if (!bytes) return "it has no " + name;
+      if (bytes->size() != count * sizeof(float)) return name + " has the wrong size";
+      std::memcpy(out, bytes->data(), bytes->size());
+      return std::nullopt;
+    };
+    if (position.bestEpoch) bestParameters.assign(params.size(), {});
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const ParameterView& p = params[i];
+      if (auto problem = floats("parameter/" + p.name, p.count, p.data)) return refuse(*problem);
+      if (position.bestEpoch) {
+        bestParameters[i].resize(p.count);
+        if (auto problem = floats("best/" + p.name, p.count, bestParameters[i].data()))
+          return refuse(*problem);
+      }
+      if (!adamSteps.empty()) {
+        AdamMoments m;
+        m.step = adamSteps[i].get<std::int64_t>();
+        m.expAvg.resize(p.count);
+        m.expAvgSq.resize(p.count);
+        if (auto problem = floats("adam_avg/" + p.name, p.count, m.expAvg.data()))
+          return refuse(*problem);
+        if (auto problem = floats("adam_sq/" + p.name, p.count, m.expAvgSq.data()))
+          return refuse(*problem);
+        optimizer.adam.push_back(std::move(m));
+      }
+    }
+    if (auto problem = model.restoreOptimizerState(optimizer)) return refuse(*problem);
+  } catch (const Json::exception& error) {
+    return refuse(std::string("the checkpoint state is incomplete (") + error.what() + ")");
+  }
+  return Done{};
+}
+
+Result<FingerSynthesizer> Trainer::run() {
+  started_ = Clock::now();
+  const auto started = started_;
+  random_.seed(options_.seed);
+  if (auto done = splitAndNormalise(); !done) return done.error();
 
   result_.model = createFingerModel(spec_, options_.seed);
   FingerModel& model = *result_.model;
+  Json fingertipLoss;
+  if (options_.ikWeight > 0.0) {
+    auto enabled = enableFingertipLoss(model, options_.ikWeight, takes_[train_.front()].bvh,
+                                       result_.axes, result_.outputs);
+    if (!enabled) return enabled.error();
+    fingertipLoss = std::move(*enabled);
+  }
   history_ = model.historyFrames();
   const auto steps = std::size_t(spec_.trainSteps), batchSize = std::size_t(spec_.batchSize);
   std::size_t batchesPerEpoch = 0;
   for (std::size_t t : train_)
-    batchesPerEpoch += frameCount[t] / steps;
+    batchesPerEpoch += frameCount_[t] / steps;
   batchesPerEpoch = std::max<std::size_t>(1, (batchesPerEpoch + batchSize - 1) / batchSize);
 
-  nlohmann::ordered_json trainLosses = nlohmann::ordered_json::array(),
-                         validationLosses = nlohmann::ordered_json::array(),
-                         trainMse = nlohmann::ordered_json::array();
-  double best = std::numeric_limits<double>::infinity();
-  int bestEpoch = 0;
+  Position position;
+  position.warmupEpochs = std::max(1, options_.epochs / 2);
+  position.epochRandom = randomText(random_);
   std::vector<std::vector<float>> bestParameters;
-  std::size_t batchesDone = 0;
-  const std::size_t batchesTotal = batchesPerEpoch * std::size_t(options_.epochs);
-  const int warmupEpochs = std::max(1, options_.epochs / 2);
-  for (int epoch = 1; epoch <= options_.epochs; ++epoch) {
+  if (options_.resume) {
+    if (auto done = resume(position, model, bestParameters); !done) return done.error();
+    note("resuming at epoch " + std::to_string(position.epoch) + ", batch " +
+         std::to_string(position.batch) + ", step " + std::to_string(position.steps));
+  }
+  DataParallel* parallel = options_.parallel;
+  if (parallel) {
+    std::vector<std::span<float>> views;
+    for (const ParameterView& p : model.parameters())
+      views.emplace_back(p.data, p.count);
+    if (auto done = communicate(parallel->broadcast(views)); !done) return done.error();
+    parallel->separateRandomStreams(options_.seed, position.steps);
+    model.setGradientHook([&](const std::vector<ParameterView>& gradients) {
+      std::vector<std::span<float>> parts;
+      for (const ParameterView& g : gradients)
+        parts.emplace_back(g.data, g.count);
+      communicate(parallel->sum(parts));
+    });
+  }
+
+  const std::size_t stepsAtStart = position.steps;
+  const std::size_t stepsTotal = batchesPerEpoch * std::size_t(options_.epochs);
+  // Throughput over the training steps after this run's first (which warms up allocations):
+  // batch assembly, forward, backward, gradient sum and Adam.
+  double framesTrained = 0.0, stepSeconds = 0.0, commAtFirstStep = 0.0;
+  const auto framesPerSecond = [&] { return stepSeconds > 0 ? framesTrained / stepSeconds : 0.0; };
+  const auto communicated = [&] {
+    return parallel ? parallel->communicationSeconds() - commAtFirstStep : 0.0;
+  };
+  auto lastCheckpoint = Clock::now();
+  const auto report = [&](int epoch, std::size_t batch, double trainLoss, double validation,
+                          bool epochDone) {
+    if (!options_.progress) return;
+    const double elapsed = secondsSince(started);
+    const std::size_t done = position.steps - stepsAtStart;
+    TrainProgress p{epoch,
+                    options_.epochs,
+                    batch,
+                    batchesPerEpoch,
+                    trainLoss,
+                    validation,
+                    done ? elapsed / double(done) *
+                               double(stepsTotal - std::min(stepsTotal, position.steps))
+                         : 0.0,
+                    epochDone,
+                    rank_,
+                    position.steps,
+                    framesPerSecond(),
+                    communicated()};
+    options_.progress(p);
+  };
+  const auto stopping = [&] { return options_.maxSteps && position.steps >= options_.maxSteps; };
+  bool interrupted = false;
+  while (position.epoch <= options_.epochs && !interrupted) {
+    const int epoch = position.epoch;
+    const std::size_t skip = position.batch; // batches a resumed epoch has done already
+    position.epochRandom = randomText(random_);
     std::vector<std::size_t> order = train_;
-    std::shuffle(order.begin(), order.end(), random);
-    double lossSum = 0.0, mseSum = 0.0;
-    std::size_t lossCount = 0, batch = 0;
-    for (std::size_t first = 0; first < order.size(); first += kTakesPerGroup) {
-      std::vector<PreparedTake> prepared;
-      for (std::size_t i = first; i < std::min(order.size(), first + kTakesPerGroup); ++i) {
-        auto take = prepare(order[i]);
-        if (!take) return take.error();
-        prepared.push_back(std::move(*take));
-      }
+    std::shuffle(order.begin(), order.end(), random_);
+    std::size_t batch = 0;
+    for (std::size_t first = 0; first < order.size() && !interrupted; first += kTakesPerGroup) {
+      const std::vector<std::size_t> group(
+          order.begin() + std::ptrdiff_t(first),
+          order.begin() + std::ptrdiff_t(std::min(order.size(), first + kTakesPerGroup)));
       std::vector<Window> all =
-          windows(prepared, std::uniform_int_distribution<std::size_t>(0, steps - 1)(random));
-      std::shuffle(all.begin(), all.end(), random);
-      for (std::size_t b = 0; b < all.size(); b += batchSize) {
-        const std::span<const Window> part(all.data() + b, std::min(all.size() - b, batchSize));
-        const double progress =
-            (double(epoch - 1) + double(batch) / double(batchesPerEpoch)) / double(warmupEpochs);
+          windows(group, std::uniform_int_distribution<std::size_t>(0, steps - 1)(random_));
+      std::shuffle(all.begin(), all.end(), random_);
+      std::vector<std::optional<PreparedTake>> prepared;
+      for (std::size_t b = 0; b < all.size(); b += batchSize, ++batch) {
+        if (batch < skip) continue;
+        if (stopping()) {
+          interrupted = true;
+          break;
+        }
+        const std::size_t size = std::min(all.size() - b, batchSize);
+        auto [from, to] = slice(size);
+        // A rank without windows in this batch still joins the gradient sum, with weight 0.
+        const bool idle = from == to;
+        const std::span<const Window> part(all.data() + b + (idle ? 0 : from),
+                                           idle ? 1 : to - from);
+        if (auto done = prepareFor(group, part, prepared); !done) return done.error();
+        const auto stepStart = Clock::now();
+        const double progress = (double(epoch - 1) + double(batch) / double(batchesPerEpoch)) /
+                                double(position.warmupEpochs);
         const double klWeight =
             spec_.architecture == Architecture::Vrnn ? std::min(1.0, progress) : 0.0;
-        const TrainLoss loss = model.trainStep(makeBatch(prepared, part), klWeight);
-        lossSum += loss.total;
-        mseSum += loss.mse;
-        ++lossCount, ++batch, ++batchesDone;
-        if (options_.progress) {
-          const double elapsed =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-          options_.progress({epoch, options_.epochs, batch, batchesPerEpoch,
-                             lossSum / double(lossCount), -1.0,
-                             elapsed / double(batchesDone) *
-                                 double(batchesTotal - std::min(batchesTotal, batchesDone)),
-                             false});
+        TrainBatch trainBatch = makeBatch(prepared, part);
+        trainBatch.lossWeight = idle ? 0.0 : double(to - from) / double(size);
+        TrainLoss loss = model.trainStep(trainBatch, klWeight);
+        if (parallel) {
+          std::array<double, 2> sums{loss.total * trainBatch.lossWeight,
+                                     loss.mse * trainBatch.lossWeight};
+          communicate(parallel->sum(sums));
+          loss.total = sums[0], loss.mse = sums[1];
+        }
+        if (commError_) return *commError_;
+        position.lossSum += loss.total;
+        position.mseSum += loss.mse;
+        ++position.lossCount, ++position.steps;
+        position.batch = batch + 1;
+        if (position.steps - stepsAtStart == 1) {
+          commAtFirstStep = parallel ? parallel->communicationSeconds() : 0.0;
+        } else {
+          framesTrained += double(size * steps);
+          stepSeconds += secondsSince(stepStart);
+        }
+        report(epoch, batch + 1, position.lossSum / double(position.lossCount), -1.0, false);
+        if (secondsSince(lastCheckpoint) >= options_.checkpointMinutes * 60.0) {
+          if (auto saved = saveCheckpoint(position, model, bestParameters); !saved)
+            return saved.error();
+          lastCheckpoint = Clock::now();
         }
       }
     }
+    if (interrupted) {
+      if (auto saved = saveCheckpoint(position, model, bestParameters); !saved)
+        return saved.error();
+      break;
+    }
     auto validation = validate(model);
     if (!validation) return validation.error();
-    trainLosses.push_back(lossSum / double(std::max<std::size_t>(1, lossCount)));
-    trainMse.push_back(mseSum / double(std::max<std::size_t>(1, lossCount)));
-    validationLosses.push_back(*validation);
-    if (*validation < best) {
-      best = *validation;
-      bestEpoch = epoch;
+    const double count = double(std::max<std::size_t>(1, position.lossCount));
+    position.trainLosses.push_back(position.lossSum / count);
+    position.trainMse.push_back(position.mseSum / count);
+    position.validationLosses.push_back(*validation);
+    if (*validation < position.best) {
+      position.best = *validation;
+      position.bestEpoch = epoch;
       bestParameters.clear();
       for (const ParameterView& p : model.parameters())
         bestParameters.emplace_back(p.data, p.data + p.count);
     }
-    if (options_.progress) {
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      options_.progress({epoch, options_.epochs, batch, batchesPerEpoch,
-                         trainLosses.back().get<double>(), *validation,
-                         elapsed / double(batchesDone) *
-                             double(batchesTotal - std::min(batchesTotal, batchesDone)),
-                         true});
-    }
+    report(epoch, batch, position.lossSum / count, *validation, true);
+    ++position.epoch;
+    position.batch = 0;
+    position.lossSum = position.mseSum = 0.0;
+    position.lossCount = 0;
+    position.epochRandom = randomText(random_);
+    if (auto saved = saveCheckpoint(position, model, bestParameters); !saved) return saved.error();
+    lastCheckpoint = Clock::now();
   }
+  model.setGradientHook({});
   if (!bestParameters.empty()) {
     auto params = model.parameters();
     for (std::size_t i = 0; i < params.size(); ++i)
       std::copy(bestParameters[i].begin(), bestParameters[i].end(), params[i].data);
   }
-  nlohmann::ordered_json summary;
+  const double seconds = secondsSince(started);
+  Json summary;
   summary["takes_train"] = train_.size();
-  summary["takes_validation"] = validationCount;
-  summary["frames_train"] = frames;
-  summary["epochs"] = options_.epochs;
+  summary["takes_validation"] = validationCount_;
+  summary["frames_train"] = trainFrames_;
+  summary["epochs"] = position.trainLosses.size();
+  summary["steps"] = position.steps;
   summary["seed"] = options_.seed;
   summary["batch_size"] = spec_.batchSize;
+  summary["world_size"] = worldSize_;
+  summary["global_batch"] = spec_.batchSize;
   summary["window_frames"] = spec_.trainSteps;
-  summary["best_epoch"] = bestEpoch;
-  summary["best_validation_loss"] = best;
-  summary["train_loss"] = trainLosses;
-  summary["train_mse"] = trainMse;
-  summary["validation_loss"] = validationLosses;
-  summary["seconds"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  summary["ik_weight"] = options_.ikWeight;
+  if (!fingertipLoss.is_null()) summary["fingertip_loss"] = fingertipLoss;
+  summary["best_epoch"] = position.bestEpoch;
+  summary["best_validation_loss"] = position.bestEpoch ? position.best : 0.0;
+  summary["train_loss"] = position.trainLosses;
+  summary["train_mse"] = position.trainMse;
+  summary["validation_loss"] = position.validationLosses;
+  summary["seconds"] = position.seconds + seconds;
+  summary["frames_per_second"] = framesPerSecond();
+  const std::size_t ran = position.steps - stepsAtStart, timedSteps = ran > 1 ? ran - 1 : 0;
+  summary["step_seconds"] = timedSteps ? stepSeconds / double(timedSteps) : 0.0;
+  summary["communication_seconds_per_step"] =
+      timedSteps ? communicated() / double(timedSteps) : 0.0;
   result_.trainingJson = summary.dump();
   return std::move(result_);
 }
@@ -284,6 +638,8 @@ Result<FingerSynthesizer> Trainer::run() {
 Result<FingerSynthesizer> trainFingerModel(const std::vector<TrainingTake>& takes,
                                            const TrainOptions& options) {
   if (options.epochs < 1) return Error{"", 0, "epochs must be at least 1"};
+  if (options.resume && options.checkpoint.empty())
+    return Error{"", 0, "resuming needs a checkpoint file"};
   Trainer trainer(takes, options);
   return trainer.run();
 }

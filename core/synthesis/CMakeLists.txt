@@ -4,6 +4,8 @@
 add_library(twh_synthesis STATIC
   FeatureCache.cpp
   FingerEncoding.cpp
+  FingerBaselines.cpp
+  FingerChains.cpp
   FingerMetrics.cpp
   FingerWriter.cpp
   Normalisation.cpp

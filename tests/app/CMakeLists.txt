@@ -5,3 +5,10 @@ twh_add_test(test_annotations_cli SOURCES test_annotations_cli.cpp LIBS nlohmann
 add_dependencies(test_annotations_cli twh)
 twh_add_test(test_ml_cli SOURCES test_ml_cli.cpp LIBS twh_motion nlohmann_json::nlohmann_json)
 add_dependencies(test_ml_cli twh twh-ml)
+# One case at a time: a rank's rendezvous port is picked free and then bound by twh-ml, and
+# the other case's Gloo connections take ephemeral ports that could land on it meanwhile.
+twh_add_test(test_train_parallel_cli LOCK loopback-ports SOURCES test_train_parallel_cli.cpp
+  LIBS twh_model_file nlohmann_json::nlohmann_json)
+add_dependencies(test_train_parallel_cli twh twh-ml)
+twh_add_test(test_eval_cli SOURCES test_eval_cli.cpp test_train_ik_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_eval_cli twh twh-ml)

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -90,4 +92,42 @@ TEST_CASE("twh synth refuses a file that is not a model") {
   CHECK(run.status == 2);
   CHECK(run.err.find("not a TWH model file (bad magic)") != std::string::npos);
   CHECK(runTwh("train --data " + folder().string()).status == 2);
+}
+
+TEST_CASE("twh synth samples the demo VRNN in segments as closely as --exact does") {
+  // 40 s: 400 frames at 10 fps, 12 segments in the VRNN's batch sampling.
+  const fs::path takes = folder() / "long";
+  REQUIRE(runTwh("demo " + takes.string() + " --seconds 40 --seed 5").status == 0);
+  const fs::path model = fs::path(TWH_RESOURCE_DIR) / "models" / "vrnn-small.twhm";
+  const std::string common = "synth --model " + model.string() + " --bvh " +
+                             (takes / "take1_hasFingers_deep101_scale_local.bvh").string() +
+                             " --wav " + (takes / "take1_deep101.wav").string() + " --seed 3";
+  const TwhRun segmented = runTwh(common + " --out " + (takes / "segmented.bvh").string());
+  const TwhRun exact = runTwh(common + " --exact --out " + (takes / "exact.bvh").string());
+  INFO(segmented.err << exact.err);
+  REQUIRE(segmented.status == 0);
+  REQUIRE(exact.status == 0);
+  auto a = twh::readBvh(takes / "segmented.bvh");
+  auto b = twh::readBvh(takes / "exact.bvh");
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  REQUIRE(a->motion.values.size() == b->motion.values.size());
+  double largest = 0.0;
+  for (std::size_t i = 0; i < a->motion.values.size(); ++i)
+    largest = std::max(largest, std::abs(double(a->motion.values[i] - b->motion.values[i])));
+  CHECK(largest < 0.05); // degrees
+}
+
+TEST_CASE("twh bench synth measures every model on a demo take") {
+  const TwhRun run = runTwh("bench synth --preset small --seconds 20 --train-steps 1 --threads 1");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK(run.out.find("demo take: 20 s, 200 frames") != std::string::npos);
+  for (const char* arch : {"tcn ", "lstm ", "vrnn "})
+    CHECK(run.out.find(arch) != std::string::npos);
+  CHECK(run.out.find("frames/s") != std::string::npos);
+  const auto last = run.out.rfind("synth x realtime (slowest model): ");
+  REQUIRE(last != std::string::npos);
+  CHECK(std::stod(run.out.substr(last + 34)) > 0.0);
+  CHECK(runTwh("bench synth --seconds 5").status == 2);
 }

@@ -1,4 +1,9 @@
 # tests for core/models (links libtorch through twh_models)
 twh_add_test(test_models
   SOURCES test_architectures.cpp test_model_corpus.cpp test_model_file.cpp test_training.cpp
+    test_fingertip_loss.cpp
   LIBS twh_models twh_takes twh_features nlohmann_json::nlohmann_json)
+twh_add_test(test_checkpoint SOURCES test_checkpoint.cpp
+  LIBS twh_models twh_takes nlohmann_json::nlohmann_json)
+# the model file format without libtorch (also in the sanitizer build)
+twh_add_test(test_model_file_format SOURCES test_model_file_format.cpp LIBS twh_model_file)

@@ -1,5 +1,6 @@
 #include "core/models/FingerModel.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -103,4 +104,41 @@ TEST_CASE("the same seed gives the same model and the same VRNN samples") {
   CHECK(a->synthesize(inputs, 40, 1) == a->synthesize(inputs, 40, 1));
   CHECK(a->synthesize(inputs, 40, 1) != a->synthesize(inputs, 40, 2));
   CHECK(a->synthesize(inputs, 40, 1) != c->synthesize(inputs, 40, 1));
+}
+
+namespace {
+
+double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    largest = std::max(largest, double(std::fabs(a[i] - b[i])));
+  return largest;
+}
+
+} // namespace
+
+TEST_CASE("the VRNN samples a long take in segments as it does frame after frame") {
+  // 600 frames of the small preset: 18 segments of 32 frames, each after a warm-up of 32
+  // (one training window), the last one padded with zeros past the end of the take.
+  const std::vector<float> inputs = randomInputs(600, 6);
+  auto model = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 3);
+  const std::vector<float> segmented = model->synthesize(inputs, 600, 7);
+  CHECK(model->synthesize(inputs, 600, 7) == segmented);
+  model->setExactRecurrence(true);
+  const std::vector<float> exact = model->synthesize(inputs, 600, 7);
+  const std::vector<float> otherSeed = model->synthesize(inputs, 600, 8);
+  REQUIRE(segmented.size() == exact.size());
+  // Each frame keeps its noise and at least a training window of context: the outputs agree
+  // far closer than two samples of the same take do.
+  const double spread = largestDifference(exact, otherSeed);
+  CHECK(spread > 0.1);
+  CHECK(largestDifference(segmented, exact) < 1e-3 * spread);
+}
+
+TEST_CASE("the VRNN samples a take too short for a segment batch frame after frame") {
+  const std::vector<float> inputs = randomInputs(150, 7);
+  auto model = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 4);
+  const std::vector<float> segmented = model->synthesize(inputs, 150, 2);
+  model->setExactRecurrence(true);
+  CHECK(model->synthesize(inputs, 150, 2) == segmented);
 }

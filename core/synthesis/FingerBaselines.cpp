@@ -1,0 +1,105 @@
+#include "core/synthesis/FingerBaselines.h"
+
+#include "core/motion/Rotation.h"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <span>
+
+namespace twh {
+
+namespace {
+
+constexpr std::size_t kLanes = 16;
+constexpr std::size_t kBlock = 8; ///< queries sharing one pass over the training rows
+
+/// Dot product of two kPaddedDim rows in kLanes independent sums, which compilers vectorise.
+template <std::size_t Dim> float dot(const float* a, const float* b) {
+  std::array<float, kLanes> lanes{};
+  for (std::size_t d = 0; d < Dim; d += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l)
+      lanes[l] += a[d + l] * b[d + l];
+  float sum = 0.0f;
+  for (float v : lanes)
+    sum += v;
+  return sum;
+}
+
+glm::dquat quatAt(const float* q) {
+  return glm::dquat(q[0], q[1], q[2], q[3]);
+}
+
+} // namespace
+
+void FingerBaselines::add(const TakeFrames& take) {
+  if (!take.hasFingers) return;
+  for (std::size_t f = 0; f < take.frames; ++f) {
+    const float* row = take.inputs.data() + f * kInputDim;
+    inputs_.insert(inputs_.end(), row, row + kInputDim);
+    inputs_.resize(inputs_.size() + kPaddedDim - kInputDim, 0.0f);
+  }
+  fingerQuats_.insert(fingerQuats_.end(), take.fingerQuats.begin(), take.fingerQuats.end());
+  frames_ += take.frames;
+}
+
+void FingerBaselines::finish() {
+  NormalisationBuilder builder(kInputDim);
+  for (std::size_t f = 0; f < frames_; ++f)
+    builder.add(std::span<const float>(inputs_.data() + f * kPaddedDim, kInputDim));
+  normalisation_ = builder.build();
+  norms_.resize(frames_);
+  for (std::size_t f = 0; f < frames_; ++f) {
+    float* row = inputs_.data() + f * kPaddedDim;
+    normalisation_.normalise(std::span<float>(row, kInputDim));
+    norms_[f] = dot<kPaddedDim>(row, row);
+  }
+  mean_.assign(kFingerJointCount, glm::dquat(0, 0, 0, 0));
+  for (std::size_t f = 0; f < frames_; ++f)
+    for (std::size_t j = 0; j < kFingerJointCount; ++j) {
+      const glm::dquat q = quatAt(fingerQuats_.data() + (f * kFingerJointCount + j) * 4);
+      mean_[j] += alignHemisphere(q, quatAt(fingerQuats_.data() + j * 4));
+    }
+  for (glm::dquat& q : mean_)
+    q = glm::length(q) > 1e-12 ? glm::normalize(q) : glm::dquat(1, 0, 0, 0);
+}
+
+std::vector<glm::dquat> FingerBaselines::meanPose(std::size_t frames) const {
+  std::vector<glm::dquat> out;
+  out.reserve(frames * kFingerJointCount);
+  for (std::size_t f = 0; f < frames; ++f)
+    out.insert(out.end(), mean_.begin(), mean_.end());
+  return out;
+}
+
+std::vector<glm::dquat> FingerBaselines::nearestNeighbour(const TakeFrames& take) const {
+  std::vector<glm::dquat> out(take.frames * kFingerJointCount, glm::dquat(1, 0, 0, 0));
+  std::vector<float> queries(kBlock * kPaddedDim);
+  for (std::size_t first = 0; first < take.frames; first += kBlock) {
+    const std::size_t count = std::min(kBlock, take.frames - first);
+    std::fill(queries.begin(), queries.end(), 0.0f);
+    for (std::size_t q = 0; q < count; ++q) {
+      float* row = queries.data() + q * kPaddedDim;
+      std::copy_n(take.inputs.data() + (first + q) * kInputDim, kInputDim, row);
+      normalisation_.normalise(std::span<float>(row, kInputDim));
+    }
+    // |x - q|^2 = |x|^2 - 2 x.q + |q|^2; the last term does not change the argmin.
+    std::array<float, kBlock> best;
+    best.fill(std::numeric_limits<float>::infinity());
+    std::array<std::size_t, kBlock> nearest{};
+    for (std::size_t t = 0; t < frames_; ++t) {
+      const float* row = inputs_.data() + t * kPaddedDim;
+      for (std::size_t q = 0; q < count; ++q) {
+        const float distance = norms_[t] - 2.0f * dot<kPaddedDim>(row, &queries[q * kPaddedDim]);
+        if (distance < best[q]) best[q] = distance, nearest[q] = t;
+      }
+    }
+    for (std::size_t q = 0; q < count; ++q)
+      for (std::size_t j = 0; j < kFingerJointCount; ++j)
+        out[(first + q) * kFingerJointCount + j] =
+            quatAt(fingerQuats_.data() + (nearest[q] * kFingerJointCount + j) * 4);
+  }
+  return out;
+}
+
+} // namespace twh

@@ -1,0 +1,121 @@
+#include "tests/app/TwhProcess.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Demo takes like the demo models' training set (seed 1), held-out takes (another
+/// seed), and a folder whose only take has no finger capture.
+struct Folders {
+  fs::path root = fs::temp_directory_path() / ("twh-eval-cli-" + std::to_string(::getpid()));
+  fs::path train = root / "train", heldOut = root / "held-out", noFingers = root / "no-fingers";
+  Folders() {
+    fs::remove_all(root);
+    REQUIRE(runTwh("demo " + train.string() + " --seconds 30 --takes 3 --seed 1").status == 0);
+    REQUIRE(runTwh("demo " + heldOut.string() + " --seconds 30 --takes 2 --seed 4243").status == 0);
+    REQUIRE(runTwh("demo " + noFingers.string() + " --seconds 5 --takes 1 --no-fingers").status ==
+            0);
+  }
+  ~Folders() { fs::remove_all(root); }
+};
+
+const Folders& folders() {
+  static const Folders f;
+  return f;
+}
+
+std::string demoModels() {
+  std::string args;
+  for (const char* arch : {"tcn", "lstm", "vrnn"})
+    args += " --model " + (fs::path(TWH_RESOURCE_DIR) / "models" / arch).string() + "-small.twhm";
+  return args;
+}
+
+} // namespace
+
+TEST_CASE("twh eval: every demo model beats the mean pose on held-out demo takes") {
+  const TwhRun run = runTwh("eval" + demoModels() + " --data " + folders().heldOut.string() +
+                            " --train " + folders().train.string() + " --json");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const auto json = nlohmann::ordered_json::parse(run.out);
+  REQUIRE(json.begin().key() == "models");
+  REQUIRE(std::next(json.begin()).key() == "baselines");
+  const std::vector<std::string> keys = {"name",         "arch", "angle_error_deg",
+                                         "tip_error_cm", "jerk", "hellinger"};
+  const auto& models = json["models"];
+  const auto& baselines = json["baselines"];
+  REQUIRE(models.size() == 3);
+  REQUIRE(baselines.size() == 2);
+  CHECK(baselines[0]["name"] == "mean_pose");
+  CHECK(baselines[1]["name"] == "nearest_neighbour");
+  for (const auto* group : {&models, &baselines})
+    for (const auto& entry : *group) {
+      std::vector<std::string> first;
+      for (auto it = entry.begin(); first.size() < keys.size() && it != entry.end(); ++it)
+        first.push_back(it.key());
+      CHECK(first == keys);
+      for (const char* key : {"angle_error_deg", "tip_error_cm", "jerk", "hellinger"}) {
+        const double value = entry[key].get<double>();
+        CHECK(std::isfinite(value));
+        CHECK(value >= 0.0);
+      }
+      CHECK(entry["angle_error_deg"].get<double>() > 0.0);
+      CHECK(entry["tip_error_cm"].get<double>() > 0.0);
+      CHECK(entry["hellinger"].get<double>() > 0.0);
+      CHECK(entry["hellinger"].get<double>() <= 1.0);
+    }
+  const double meanPose = baselines[0]["angle_error_deg"].get<double>();
+  for (std::size_t i = 0; i < 3; ++i) {
+    INFO(models[i]["name"]);
+    CHECK(models[i]["arch"] == std::array{"tcn", "lstm", "vrnn"}[i]);
+    CHECK(models[i]["name"] == std::string(models[i]["arch"]) + "-small");
+    CHECK(models[i]["angle_error_deg"].get<double>() < meanPose);
+  }
+  // The mean pose does not move in the wrist frame: no jerk, against the capture's.
+  CHECK(baselines[0]["jerk"].get<double>() == Approx(0).margin(1e-6));
+  CHECK(baselines[0]["captured_jerk"].get<double>() > 0.0);
+  CHECK(json["takes"] == 2);
+}
+
+TEST_CASE("twh eval prints a table") {
+  const TwhRun run = runTwh(
+      "eval --model " + (fs::path(TWH_RESOURCE_DIR) / "models" / "lstm-small.twhm").string() +
+      " --data " + folders().heldOut.string() + " --train " + folders().train.string());
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  CHECK(run.out.find("method") != std::string::npos);
+  CHECK(run.out.find("lstm-small") != std::string::npos);
+  CHECK(run.out.find("nearest_neighbour") != std::string::npos);
+  CHECK(run.out.find("(captured)") != std::string::npos);
+}
+
+TEST_CASE("twh eval refuses bad options") {
+  const std::string model =
+      " --model " + (fs::path(TWH_RESOURCE_DIR) / "models" / "tcn-small.twhm").string();
+  const std::string data = " --data " + folders().heldOut.string();
+  const std::string train = " --train " + folders().train.string();
+  const auto refused = [](const std::string& args, const std::string& message) {
+    const TwhRun run = runTwh("eval" + args);
+    INFO(args);
+    CHECK(run.status == 2);
+    CHECK(run.err.find(message) != std::string::npos);
+  };
+  refused(data, "eval needs --model");
+  refused(model, "eval needs --data");
+  // The demo models were trained on a temporary folder that is gone.
+  refused(model + data, "give --train DIR");
+  refused(" --model " + (folders().root / "none.twhm").string() + data + train,
+          "cannot open model file");
+  refused(model + " --data " + (folders().root / "missing").string() + train, "missing");
+  refused(model + " --data " + folders().noFingers.string() + train,
+          "no take with finger capture to evaluate on");
+  refused(model + data + " --train " + folders().noFingers.string(),
+          "no take with finger capture to build the baselines from");
+  refused(model + data + train + " --seed x", "--seed");
+}
