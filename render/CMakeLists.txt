@@ -5,8 +5,12 @@ set(TWH_SHADERS
   ${PROJECT_SOURCE_DIR}/resources/shaders/surface.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/floor.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag
+  ${PROJECT_SOURCE_DIR}/resources/shaders/shadow.vert
+  ${PROJECT_SOURCE_DIR}/resources/shaders/shadow.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.frag
+  ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.vert
+  ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.frag
 )
 set(TWH_SHADER_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
 add_custom_command(
@@ -23,8 +27,11 @@ add_library(twh_render STATIC
   Camera.cpp
   CameraPresets.cpp
   CharacterMesh.cpp
+  ContactShadow.cpp
   DyadPlacement.cpp
+  FxaaPass.cpp
   HeadlessDisplay.cpp
+  ImportedCharacter.cpp
   Layout.cpp
   OffscreenRenderer.cpp
   PaneOverlay.cpp
@@ -34,3 +41,4 @@ add_library(twh_render STATIC
 )
 target_include_directories(twh_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twh_render PUBLIC twh_motion glm::glm Qt6::Gui Qt6::OpenGL)
+target_link_libraries(twh_render PRIVATE assimp::assimp)

@@ -183,6 +183,84 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
   return std::shared_ptr<const CharacterMesh>(std::move(mesh));
 }
 
+Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton& skeleton,
+                                                                  const ImportedBody& body) {
+  if (body.modelToBind.size() != skeleton.jointCount())
+    return Error{"", 0,
+                 "the imported body maps " + std::to_string(body.modelToBind.size()) +
+                     " joints; the skeleton has " + std::to_string(skeleton.jointCount())};
+  for (const SkinnedVertex& vertex : body.vertices)
+    for (std::uint8_t bone : vertex.bones)
+      if (bone >= skeleton.jointCount())
+        return Error{"", 0,
+                     "an imported vertex names joint " + std::to_string(bone) + " of " +
+                         std::to_string(skeleton.jointCount())};
+  for (std::uint32_t index : body.indices)
+    if (index >= body.vertices.size())
+      return Error{"", 0,
+                   "an imported triangle names vertex " + std::to_string(index) + " of " +
+                       std::to_string(body.vertices.size())};
+  auto generated = build(skeleton);
+  if (!generated) return generated.error();
+  auto mesh = std::make_shared<CharacterMesh>(*generated.value());
+  std::vector<glm::dmat4> bindToModel;
+  for (std::size_t j = 0; j < skeleton.jointCount(); ++j) {
+    bindToModel.push_back(glm::inverse(body.modelToBind[j]));
+    mesh->inverseBind_[j] =
+        glm::translate(glm::dmat4(1.0), -glm::dvec3(mesh->bind_.joints[j])) * body.modelToBind[j];
+  }
+  // The skeleton view and the shadow casters follow their joints rigidly: carry them from
+  // the bind pose into the model's space, where the new inverse binds expect them.
+  const std::vector<SkinnedVertex> generatedVertices = std::move(mesh->vertices_);
+  const std::vector<std::uint32_t> generatedIndices = std::move(mesh->indices_);
+  const IndexRange skeletonRange = mesh->skeleton_;
+  std::uint32_t firstBoneVertex = std::uint32_t(generatedVertices.size());
+  for (std::uint32_t i = skeletonRange.first; i < skeletonRange.first + skeletonRange.count; ++i)
+    firstBoneVertex = std::min(firstBoneVertex, generatedIndices[i]);
+
+  mesh->vertices_ = body.vertices;
+  std::vector<std::uint32_t> trunk, left, right;
+  std::vector<char> side(skeleton.jointCount(), 0);
+  for (int j : mesh->landmarks_.leftHand)
+    side[std::size_t(j)] = 'l';
+  for (int j : mesh->landmarks_.rightHand)
+    side[std::size_t(j)] = 'r';
+  for (std::size_t t = 0; t + 2 < body.indices.size(); t += 3) {
+    const SkinnedVertex& first = body.vertices[body.indices[t]];
+    const auto strongest = std::max_element(first.weights.begin(), first.weights.end());
+    const char hand = side[first.bones[std::size_t(strongest - first.weights.begin())]];
+    auto& list = hand == 'l' ? left : hand == 'r' ? right : trunk;
+    list.insert(list.end(), body.indices.begin() + std::ptrdiff_t(t),
+                body.indices.begin() + std::ptrdiff_t(t + 3));
+  }
+  auto& indices = mesh->indices_;
+  indices = trunk;
+  mesh->leftHand_ = {std::uint32_t(indices.size()), std::uint32_t(left.size())};
+  indices.insert(indices.end(), left.begin(), left.end());
+  mesh->rightHand_ = {std::uint32_t(indices.size()), std::uint32_t(right.size())};
+  indices.insert(indices.end(), right.begin(), right.end());
+  mesh->body_ = {0, std::uint32_t(indices.size())};
+
+  const auto boneBase = std::uint32_t(mesh->vertices_.size());
+  for (std::size_t v = firstBoneVertex; v < generatedVertices.size(); ++v) {
+    SkinnedVertex vertex = generatedVertices[v];
+    const glm::dmat4& toModel = bindToModel[vertex.bones[0]];
+    vertex.position = glm::vec3(toModel * glm::dvec4(glm::dvec3(vertex.position), 1.0));
+    vertex.normal = glm::normalize(glm::vec3(glm::dmat3(toModel) * glm::dvec3(vertex.normal)));
+    mesh->vertices_.push_back(vertex);
+  }
+  mesh->skeleton_ = {std::uint32_t(indices.size()), skeletonRange.count};
+  for (std::uint32_t i = skeletonRange.first; i < skeletonRange.first + skeletonRange.count; ++i)
+    indices.push_back(generatedIndices[i] - firstBoneVertex + boneBase);
+  for (ShadowCapsule& capsule : mesh->shadowCapsules_) {
+    const glm::dmat4& toModel = bindToModel[std::size_t(capsule.bone)];
+    capsule.a = glm::vec3(toModel * glm::dvec4(glm::dvec3(capsule.a), 1.0));
+    capsule.b = glm::vec3(toModel * glm::dvec4(glm::dvec3(capsule.b), 1.0));
+    capsule.radius *= float(1.0 / glm::length(glm::dvec3(toModel[0])));
+  }
+  return std::shared_ptr<const CharacterMesh>(std::move(mesh));
+}
+
 bool CharacterMesh::skinMatrices(std::span<const Transform> pose, std::span<glm::mat4> out) const {
   if (pose.size() != inverseBind_.size() || out.size() != inverseBind_.size()) return false;
   for (std::size_t j = 0; j < pose.size(); ++j) {

@@ -47,6 +47,17 @@ struct Landmarks {
   std::vector<int> rightHand;
 };
 
+/// The skinned body of a character model (an imported asset) bound to a skeleton, to be
+/// drawn instead of the generated one: vertices (bones are skeleton joints) and triangles
+/// in the model's space, and for every skeleton joint the map from the model's space to
+/// the skeleton's bind pose (world space with every rotation zero) as that joint carries
+/// the model (its bind pose retargeted onto the skeleton's).
+struct ImportedBody {
+  std::vector<SkinnedVertex> vertices;
+  std::vector<std::uint32_t> indices;
+  std::vector<glm::dmat4> modelToBind; ///< one per skeleton joint, invertible
+};
+
 /// The drawable character of one skeleton, generated at load time with no asset: a body
 /// (pelvis, torso, head, limbs, palms and every finger segment) whose vertices are skinned
 /// smoothly to the nearby bones, and a bones-and-joints skeleton, both in one vertex array.
@@ -59,6 +70,11 @@ public:
 
   /// Builds the meshes; refuses an empty skeleton or one with more than kMaxBones joints.
   static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton);
+  /// The same with an imported model's body instead of the generated one (the skeleton
+  /// view and the floor's shadow still come from the generated shapes); refuses a body
+  /// whose modelToBind does not have one map per joint or whose vertices name no joint.
+  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton,
+                                                            const ImportedBody& body);
 
   const std::vector<SkinnedVertex>& vertices() const { return vertices_; }
   const std::vector<std::uint32_t>& indices() const { return indices_; }

@@ -1,5 +1,6 @@
 #include "render/OffscreenRenderer.h"
 
+#include "render/FxaaPass.h"
 #include "render/PaneOverlay.h"
 #include "render/SceneRenderer.h"
 
@@ -11,12 +12,50 @@
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <algorithm>
+#include <cmath>
+#include <glm/trigonometric.hpp>
 
 namespace twh::render {
+namespace {
+
+/// Scene units around a joint that the body's surface may reach (head top, fingertips,
+/// heels), in centimetres of a 172 cm adult.
+constexpr float kFleshReach = 25.0f;
+
+/// The part of a pane (OpenGL's convention, in the framebuffer) where the scene's
+/// characters may be: their joints projected through the camera with a margin of
+/// kFleshReach; the whole pane when a joint is near or behind the eye; empty with none.
+FxaaPass::Region characterRegion(const Scene& scene, const Camera& camera, const Pane& pane,
+                                 int height) {
+  const FxaaPass::Region whole{pane.x, height - pane.y - pane.height, pane.width, pane.height};
+  const float focal = 0.5f * float(pane.height) /
+                      std::tan(glm::radians(std::clamp(camera.fovY, 5.0f, 120.0f)) * 0.5f);
+  const float nearest = std::max(camera.distance * 0.02f, 1e-3f);
+  float left = 1e30f, right = -1e30f, top = 1e30f, bottom = -1e30f;
+  for (const SceneCharacter& character : scene.characters) {
+    if (!character.mesh || character.pose.size() != character.mesh->jointCount()) continue;
+    const float reach = kFleshReach * character.mesh->frame().unit;
+    for (const Transform& joint : character.pose) {
+      const glm::vec3 p = camera.project(glm::vec3(joint.translation), pane.width, pane.height);
+      if (p.z <= nearest + reach) return whole;
+      const float radius = reach * focal / p.z + 2.0f;
+      left = std::min(left, p.x - radius), right = std::max(right, p.x + radius);
+      top = std::min(top, p.y - radius), bottom = std::max(bottom, p.y + radius);
+    }
+  }
+  const int x0 = std::clamp(int(std::floor(left)), 0, pane.width);
+  const int x1 = std::clamp(int(std::ceil(right)), 0, pane.width);
+  const int y0 = std::clamp(int(std::floor(top)), 0, pane.height);
+  const int y1 = std::clamp(int(std::ceil(bottom)), 0, pane.height);
+  if (x1 <= x0 || y1 <= y0) return {};
+  return {pane.x + x0, height - (pane.y + y1), x1 - x0, y1 - y0};
+}
+
+} // namespace
 
 OffscreenRenderer::OffscreenRenderer() = default;
 
-Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(int samples) {
+Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(int samples, bool fxaa) {
   if (!QGuiApplication::instance())
     return Error{"", 0, "offscreen rendering needs a QGuiApplication"};
   std::unique_ptr<OffscreenRenderer> out(new OffscreenRenderer);
@@ -42,6 +81,11 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(int samples
                       reinterpret_cast<const char*>(gl->glGetString(GL_VERSION));
   out->renderer_ = std::make_unique<SceneRenderer>();
   if (auto ready = out->renderer_->initialize(); !ready) return ready.error();
+  if (fxaa) {
+    out->fxaa_ = std::make_unique<FxaaPass>();
+    if (auto ready = out->fxaa_->initialize(*out->context_->extraFunctions()); !ready)
+      return ready.error();
+  }
   out->context_->doneCurrent();
   return out;
 }
@@ -49,8 +93,10 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(int samples
 OffscreenRenderer::~OffscreenRenderer() {
   if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
     if (renderer_) renderer_->release();
+    if (fxaa_) fxaa_->release();
     multisampled_.reset();
     resolved_.reset();
+    smoothed_.reset();
     context_->doneCurrent();
   }
 }
@@ -64,6 +110,7 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(int width, int height) {
   if (resolved_ && resolved_->size() == size) return Done{};
   multisampled_.reset();
   resolved_.reset();
+  smoothed_.reset();
   QOpenGLFramebufferObjectFormat format;
   format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
   format.setInternalTextureFormat(GL_RGBA8);
@@ -79,6 +126,12 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(int width, int height) {
   plain.setInternalTextureFormat(GL_RGBA8);
   resolved_ = std::make_unique<QOpenGLFramebufferObject>(size, plain);
   if (!resolved_->isValid()) return Error{"", 0, "could not create a framebuffer"};
+  if (fxaa_) {
+    QOpenGLFramebufferObjectFormat colourOnly;
+    colourOnly.setInternalTextureFormat(GL_RGBA8);
+    smoothed_ = std::make_unique<QOpenGLFramebufferObject>(size, colourOnly);
+    if (!smoothed_->isValid()) return Error{"", 0, "could not create the FXAA framebuffer"};
+  }
   return Done{};
 }
 
@@ -120,9 +173,27 @@ Result<QImage> OffscreenRenderer::render(std::span<const Scene> scenes, Layout l
   }
   if (multisampled_)
     QOpenGLFramebufferObject::blitFramebuffer(resolved_.get(), multisampled_.get());
-  QImage image = resolved_->toImage(true).convertToFormat(QImage::Format_RGB32);
-  target->release();
+  QOpenGLFramebufferObject* picture = resolved_.get();
+  if (fxaa_) {
+    // Background, floor and labels have no hard edges: smooth only where characters are.
+    QOpenGLFramebufferObject::blitFramebuffer(smoothed_.get(), resolved_.get());
+    std::vector<FxaaPass::Region> regions;
+    for (std::size_t i = 0; i < panes.size(); ++i)
+      regions.push_back(
+          characterRegion(scenes[scenes.size() == 1 ? 0 : i], views[i].camera, panes[i], height));
+    smoothed_->bind();
+    fxaa_->apply(resolved_->texture(), width, height, regions);
+    picture = smoothed_.get();
+  }
+  // Every pass leaves alpha at 1, so the BGRA bytes are a ready Format_RGB32 image,
+  // bottom row first.
+  QImage image(width, height, QImage::Format_RGB32);
+  picture->bind();
+  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl->glReadPixels(0, 0, width, height, GL_BGRA, GL_UNSIGNED_BYTE, image.bits());
+  picture->release();
   context_->doneCurrent();
+  image.mirror();
   QPainter painter(&image);
   if (scenes.size() == 1)
     paintPaneOverlay(painter, scenes[0], panes, views);

@@ -15,17 +15,20 @@ class QOpenGLFramebufferObject;
 
 namespace twh::render {
 
+class FxaaPass;
 class SceneRenderer;
 
-/// Renders scenes to images with its own OpenGL 3.3 core context and a multisampled
-/// framebuffer (resolved by a blit), through the same SceneRenderer a widget uses: the
-/// path of `twh render`, video export and the tests. Needs a QGuiApplication (and so an X
-/// display; see HeadlessDisplay). Framebuffers follow the requested size.
+/// Renders scenes to images with its own OpenGL 3.3 core context, through the same
+/// SceneRenderer a widget uses: the path of `twh render`, video export and the tests.
+/// Anti-aliasing by multisampling (resolved by a blit), by an FXAA post pass, or both.
+/// Needs a QGuiApplication (and so an X display; see HeadlessDisplay). Framebuffers follow
+/// the requested size.
 class OffscreenRenderer {
 public:
   /// Creates the context; `samples` is the MSAA sample count (0 or 1 turns it off,
-  /// clamped to 16). Fails with a message when no 3.3 core context can be made.
-  static Result<std::unique_ptr<OffscreenRenderer>> create(int samples = 4);
+  /// clamped to 16), `fxaa` adds the FXAA pass. Fails with a message when no 3.3 core
+  /// context can be made.
+  static Result<std::unique_ptr<OffscreenRenderer>> create(int samples = 4, bool fxaa = false);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -50,8 +53,10 @@ private:
   std::unique_ptr<QOpenGLContext> context_;
   std::unique_ptr<QOffscreenSurface> surface_;
   std::unique_ptr<SceneRenderer> renderer_;
-  std::unique_ptr<QOpenGLFramebufferObject> multisampled_;
-  std::unique_ptr<QOpenGLFramebufferObject> resolved_;
+  std::unique_ptr<FxaaPass> fxaa_;                         ///< null without FXAA
+  std::unique_ptr<QOpenGLFramebufferObject> multisampled_; ///< drawn into with MSAA
+  std::unique_ptr<QOpenGLFramebufferObject> resolved_; ///< the picture (drawn into without MSAA)
+  std::unique_ptr<QOpenGLFramebufferObject> smoothed_; ///< resolved_ after FXAA
   std::string description_;
 };
 

@@ -1,5 +1,6 @@
 #include "render/SceneRenderer.h"
 
+#include "render/ContactShadow.h"
 #include "render/ShaderSources.h"
 
 #include <QOpenGLContext>
@@ -14,8 +15,7 @@
 namespace twh::render {
 namespace {
 
-constexpr int kMaxShadowCapsules = 96; // floor.frag's kMaxCapsules
-constexpr float kShadowReach = 90.0f;  // floor.frag: heights (cm) beyond which no shadow falls
+constexpr float kShadowReach = 90.0f; // shadow.frag: heights (cm) beyond which no shadow falls
 constexpr float kGhostAlpha = 0.55f;
 constexpr float kXrayAlpha = 0.30f;
 
@@ -63,7 +63,10 @@ Result<Done> SceneRenderer::initialize() {
   auto background = buildProgram("background.vert + background.frag", shaders::kBackgroundVert,
                                  shaders::kBackgroundFrag);
   if (!background) return background.error();
+  auto shadow = std::make_unique<ContactShadow>();
+  if (auto ready = shadow->initialize(*context->extraFunctions()); !ready) return ready.error();
   gl_ = context->extraFunctions();
+  shadow_ = std::move(shadow);
   surface_ = std::move(surface.value());
   floor_ = std::move(floor.value());
   background_ = std::move(background.value());
@@ -89,6 +92,8 @@ void SceneRenderer::release() {
   gl_->glDeleteBuffers(1, &bonesBuffer_);
   gl_->glDeleteVertexArrays(1, &emptyVao_);
   bonesBuffer_ = emptyVao_ = 0;
+  shadow_->release();
+  shadow_.reset();
   surface_.reset();
   floor_.reset();
   background_.reset();
@@ -141,54 +146,63 @@ SceneRenderer::GpuMesh* SceneRenderer::upload(const std::shared_ptr<const Charac
   return meshes_.back().get();
 }
 
-void SceneRenderer::drawFloor(const Scene& scene, const std::vector<std::vector<glm::mat4>>& skins,
-                              const glm::mat4& viewProjection) {
-  std::vector<glm::vec4> ends, starts;
-  glm::vec3 centre{0.0f};
-  float unit = 1.0f, floorHeight = 0.0f;
-  int count = 0;
+ShadowCasters SceneRenderer::shadowCasters(const Scene& scene,
+                                           const std::vector<std::vector<glm::mat4>>& skins) {
+  ShadowCasters casters;
+  bool first = true;
   for (std::size_t c = 0; c < scene.characters.size(); ++c) {
     const SceneCharacter& character = scene.characters[c];
     if (!drawable(character)) continue;
     const CharacterMesh& mesh = *character.mesh;
-    if (count++ == 0) unit = mesh.frame().unit, floorHeight = mesh.frame().floor;
-    centre += glm::vec3(character.pose[std::size_t(mesh.landmarks().hips)].translation);
+    if (first) casters.unit = mesh.frame().unit, casters.floorHeight = mesh.frame().floor;
+    first = false;
     for (const ShadowCapsule& capsule : mesh.shadowCapsules()) {
-      if (int(starts.size()) == kMaxShadowCapsules) break;
+      if (int(casters.starts.size()) == ContactShadow::kMaxCapsules) break;
       const glm::mat4& skin = skins[c][std::size_t(capsule.bone)];
       const glm::vec3 a(skin * glm::vec4(capsule.a, 1.0f)), b(skin * glm::vec4(capsule.b, 1.0f));
-      // floor.frag gives a capsule whose every point is kShadowReach or more above the
-      // floor no shadow at all (a factor of exactly 1): leave it out of the per-pixel loop.
-      if (std::min(a.y, b.y) - capsule.radius - floorHeight >= kShadowReach * unit) continue;
-      starts.emplace_back(a, capsule.radius);
-      ends.emplace_back(b, 0.0f);
+      // shadow.frag gives a capsule whose every point is kShadowReach or more above the
+      // floor no shadow at all (a factor of exactly 1): leave it out of the per-texel loop.
+      if (std::min(a.y, b.y) - capsule.radius - casters.floorHeight >= kShadowReach * casters.unit)
+        continue;
+      casters.starts.emplace_back(a, capsule.radius);
+      casters.ends.emplace_back(b, 0.0f);
     }
   }
+  return casters;
+}
+
+void SceneRenderer::drawFloor(const Scene& scene, const ShadowCasters& casters,
+                              const ShadowSquare& shadow, const glm::mat4& viewProjection) {
+  glm::vec3 centre{0.0f};
+  int count = 0;
+  for (const SceneCharacter& character : scene.characters) {
+    if (!drawable(character)) continue;
+    centre += glm::vec3(character.pose[std::size_t(character.mesh->landmarks().hips)].translation);
+    ++count;
+  }
   if (count) centre /= float(count);
-  centre.y = floorHeight;
+  centre.y = casters.floorHeight;
   floor_->bind();
   floor_->setUniformValue("uViewProjection",
                           QMatrix4x4(glm::value_ptr(glm::transpose(viewProjection))));
   floor_->setUniformValue("uCentre", centre.x, centre.y, centre.z);
-  floor_->setUniformValue("uHalfSize", 450.0f * unit);
-  floor_->setUniformValue("uUnit", unit);
-  const glm::vec3 floorColour = linear({0.78f, 0.78f, 0.77f}),
-                  lineColour = linear({0.60f, 0.61f, 0.62f});
+  floor_->setUniformValue("uHalfSize", 450.0f * casters.unit);
+  floor_->setUniformValue("uUnit", casters.unit);
+  floor_->setUniformValue("uShadowCentre", shadow.centre.x, shadow.centre.y, shadow.centre.z);
+  floor_->setUniformValue("uShadowHalfSize", shadow.halfSize);
+  floor_->setUniformValue("uShadow", 0);
+  const glm::vec3 floorColour{0.78f, 0.78f, 0.77f}, lineColour{0.60f, 0.61f, 0.62f}; // sRGB
   floor_->setUniformValue("uFloorColour", floorColour.x, floorColour.y, floorColour.z);
   floor_->setUniformValue("uLineColour", lineColour.x, lineColour.y, lineColour.z);
-  floor_->setUniformValue("uCapsuleCount", int(starts.size()));
-  if (!starts.empty()) {
-    gl_->glUniform4fv(floor_->uniformLocation("uCapsuleA"), GLsizei(starts.size()),
-                      glm::value_ptr(starts[0]));
-    gl_->glUniform4fv(floor_->uniformLocation("uCapsuleB"), GLsizei(ends.size()),
-                      glm::value_ptr(ends[0]));
-  }
+  gl_->glActiveTexture(GL_TEXTURE0);
+  gl_->glBindTexture(GL_TEXTURE_2D, shadow_->texture());
   gl_->glEnable(GL_BLEND);
   gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   gl_->glDisable(GL_CULL_FACE);
   gl_->glBindVertexArray(emptyVao_);
   gl_->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   gl_->glDisable(GL_BLEND);
+  gl_->glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewport& viewport) {
@@ -198,6 +212,16 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
   gl_->glEnable(GL_SCISSOR_TEST);
   gl_->glDepthMask(GL_TRUE);
   gl_->glClear(GL_DEPTH_BUFFER_BIT);
+
+  std::vector<std::vector<glm::mat4>> skins(scene.characters.size());
+  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
+    const SceneCharacter& character = scene.characters[c];
+    if (!drawable(character)) continue;
+    skins[c].resize(character.mesh->jointCount());
+    character.mesh->skinMatrices(character.pose, skins[c]);
+  }
+  const ShadowCasters casters = shadowCasters(scene, skins);
+  const ShadowSquare shadow = scene.floor ? shadow_->update(casters) : ShadowSquare{};
 
   gl_->glDisable(GL_DEPTH_TEST);
   background_->bind();
@@ -210,14 +234,7 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
 
   const glm::mat4 viewProjection =
       camera.projection(float(viewport.width) / float(viewport.height)) * camera.view();
-  std::vector<std::vector<glm::mat4>> skins(scene.characters.size());
-  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
-    const SceneCharacter& character = scene.characters[c];
-    if (!drawable(character)) continue;
-    skins[c].resize(character.mesh->jointCount());
-    character.mesh->skinMatrices(character.pose, skins[c]);
-  }
-  if (scene.floor) drawFloor(scene, skins, viewProjection);
+  if (scene.floor) drawFloor(scene, casters, shadow, viewProjection);
 
   // Lights follow the camera so that any view shows the form: key from above left of the
   // eye, fill from the right.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Error.h"
+#include "render/ContactShadow.h"
 #include "render/Scene.h"
 
 #include <memory>
@@ -44,13 +45,16 @@ public:
 private:
   struct GpuMesh;
   GpuMesh* upload(const std::shared_ptr<const CharacterMesh>& mesh);
-  void drawFloor(const Scene& scene, const std::vector<std::vector<glm::mat4>>& skins,
+  static ShadowCasters shadowCasters(const Scene& scene,
+                                     const std::vector<std::vector<glm::mat4>>& skins);
+  void drawFloor(const Scene& scene, const ShadowCasters& casters, const ShadowSquare& shadow,
                  const glm::mat4& viewProjection);
 
   QOpenGLExtraFunctions* gl_ = nullptr;
   std::unique_ptr<QOpenGLShaderProgram> surface_;
   std::unique_ptr<QOpenGLShaderProgram> floor_;
   std::unique_ptr<QOpenGLShaderProgram> background_;
+  std::unique_ptr<ContactShadow> shadow_;
   unsigned bonesBuffer_ = 0;
   unsigned emptyVao_ = 0;
   std::vector<std::unique_ptr<GpuMesh>> meshes_;

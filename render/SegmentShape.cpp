@@ -8,7 +8,11 @@ namespace twh::render {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-constexpr int kCapRings = 7;
+/// Rings of a cap: a third of the vertices around (small pieces, such as finger
+/// segments, are drawn with few vertices around and need fewer rings), 4 to 7.
+int capRings(int around) {
+  return std::clamp(around / 3, 4, 7);
+}
 
 /// A unit axis and two unit directions perpendicular to it, the first as close to `hint`
 /// as possible.
@@ -39,6 +43,7 @@ void tessellateSegment(const SegmentShape& shape, std::vector<glm::vec3>& positi
   const int bodyRings = std::clamp(int(std::ceil(length / std::max(meanRadius, 1e-3f))) + 1, 2, 12);
   const float slope = length > 1e-6f ? -0.5f * ((r1.x + r1.y) - (r0.x + r0.y)) / length : 0.0f;
 
+  const int capRingCount = capRings(shape.around);
   const auto base = unsigned(positions.size());
   int rings = 0;
   // One ring: `along` from `start` on the axis, section radii `radius` scaled by `scale`;
@@ -62,8 +67,8 @@ void tessellateSegment(const SegmentShape& shape, std::vector<glm::vec3>& positi
     }
     ++rings;
   };
-  for (int i = 0; i <= kCapRings; ++i) {
-    const float theta = 0.5f * kPi * float(i) / float(kCapRings);
+  for (int i = 0; i <= capRingCount; ++i) {
+    const float theta = 0.5f * kPi * float(i) / float(capRingCount);
     addRing(-shape.startCap * std::cos(theta), r0, std::sin(theta), -std::cos(theta),
             shape.startCap, true);
   }
@@ -71,8 +76,8 @@ void tessellateSegment(const SegmentShape& shape, std::vector<glm::vec3>& positi
     const float t = float(i) / float(bodyRings - 1);
     addRing(t * length, r0 + (r1 - r0) * t, 1.0f, 0.0f, 1.0f, false);
   }
-  for (int i = kCapRings; i >= 0; --i) {
-    const float theta = 0.5f * kPi * float(i) / float(kCapRings);
+  for (int i = capRingCount; i >= 0; --i) {
+    const float theta = 0.5f * kPi * float(i) / float(capRingCount);
     addRing(length + shape.endCap * std::cos(theta), r1, std::sin(theta), std::cos(theta),
             shape.endCap, true);
   }

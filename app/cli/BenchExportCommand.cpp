@@ -41,42 +41,48 @@ std::optional<double> timeExport(const exporter::ExportInput& input,
 } // namespace
 
 int runBenchExport(const std::vector<std::string>& args) {
-  CommandLine cmd("twh bench export [--seconds S] [--samples N] [--no-floor]",
+  CommandLine cmd("twh bench export [--seconds S] [--samples N] [--fxaa on|off] [--no-floor]",
                   "Exports a generated demo take as 1280x720 30 fps H.264 + AAC, once as the\n"
                   "grid (the take and three other demo motions) and once as a single view, and\n"
                   "prints how many times faster than real time each ran, render and encode\n"
                   "overlapping as in twh export.",
                   {{"seconds", "S", "length of the clip (default 10)"},
-                   {"samples", "N", "MSAA samples (default 4, as twh export)"},
+                   {"samples", "N", "MSAA samples (default 0, as twh export)"},
+                   {"fxaa", "on|off", "FXAA pass (default on, as twh export)"},
                    {"no-floor", "", "leave out the floor and its shadow"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   std::string error;
   const double seconds = cmd.number("seconds", 1, 600, error).value_or(10.0);
   if (!error.empty()) return failUsage(error);
-  const auto samples = cmd.wholeNumber("samples", 0, 16, error).value_or(4);
+  const auto samples = cmd.wholeNumber("samples", 0, 16, error).value_or(0);
   if (!error.empty()) return failUsage(error);
+  const std::string fxaa = cmd.value("fxaa").value_or("on");
+  if (fxaa != "on" && fxaa != "off") return failUsage("--fxaa expects on or off");
 
   DemoTakeOptions options;
   options.seconds = seconds;
   DemoTake take = generateDemoTake(options);
-  exporter::ExportInput input{"demo take1", std::move(take.motion), std::move(take.voice), {}};
+  exporter::ExportInput input{
+      "demo take1", std::move(take.motion), std::move(take.voice), {}, std::nullopt};
   for (std::uint64_t seed = 2; seed <= 4; ++seed)
     input.models.push_back(
         {"seed " + std::to_string(seed), generateDemoMotion({.seconds = seconds, .seed = seed})});
 
   auto session = startGuiSession();
   if (!session) return 2;
-  auto renderer = render::OffscreenRenderer::create(int(samples));
+  auto renderer = render::OffscreenRenderer::create(int(samples), fxaa == "on");
   if (!renderer) return failUsage(renderer.error().text());
   const fs::path dir =
       fs::temp_directory_path() / ("twh-bench-export-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   exporter::ExportSettings settings;
   settings.samples = int(samples);
+  settings.fxaa = fxaa == "on";
   settings.floor = !cmd.has("no-floor");
-  std::printf("%.0f s clip, 1280x720 at 30 fps, MSAA %d, floor %s, %s\n", seconds, int(samples),
-              settings.floor ? "on" : "off", renderer.value()->description().c_str());
+  std::printf("%.0f s clip, 1280x720 at 30 fps, MSAA %d, FXAA %s, floor %s, %s\n", seconds,
+              int(samples), fxaa.c_str(), settings.floor ? "on" : "off",
+              renderer.value()->description().c_str());
   settings.layout = exporter::ExportLayout::Grid;
   const auto grid = timeExport(input, settings, dir, *renderer.value(), "grid");
   settings.layout = exporter::ExportLayout::Single;

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 
 namespace twh::cli {
@@ -35,8 +36,9 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
   std::vector<render::SceneView> views(presets.size());
   std::uint64_t checksum = 0;
   std::chrono::steady_clock::time_point start;
+  std::clock_t cpuStart = 0;
   for (std::size_t i = 0; i < frames + kWarmUpFrames; ++i) {
-    if (i == kWarmUpFrames) start = std::chrono::steady_clock::now();
+    if (i == kWarmUpFrames) start = std::chrono::steady_clock::now(), cpuStart = std::clock();
     const std::size_t frame = i % motion.frameCount;
     scene.characters.front().pose = worldPose(motion, frame);
     scene.characters.front().ghosts.front().pose = worldPose(ghost, frame);
@@ -53,23 +55,26 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%-6s %zu frames in %.2f s: %.1f fps (%.2f ms a frame; pixel checksum %llu)\n",
+  const double cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  std::printf("%-6s %zu frames in %.2f s: %.1f fps (%.2f ms a frame; CPU %.2f ms a frame, all "
+              "threads, Mesa's included; pixel checksum %llu)\n",
               layout == render::Layout::Grid ? "grid" : "single", frames, seconds,
               double(frames) / seconds, 1000.0 * seconds / double(frames),
-              static_cast<unsigned long long>(checksum));
+              1000.0 * cpuSeconds / double(frames), static_cast<unsigned long long>(checksum));
   return double(frames) / seconds;
 }
 
 } // namespace
 
 int runBenchRender(const std::vector<std::string>& args) {
-  CommandLine cmd("twh bench render [--frames N] [--samples N]",
+  CommandLine cmd("twh bench render [--frames N] [--samples N] [--fxaa on|off]",
                   "Renders consecutive frames of a generated demo take at 1280x720 with ghost\n"
                   "hands of a second demo motion, as one front view and as the 2x2 grid (front,\n"
                   "side, top, hands), reading every frame's pixels back into an image as export\n"
                   "does, and prints frames per second of each.",
                   {{"frames", "N", "frames per layout (default 300)"},
-                   {"samples", "N", "MSAA samples (default 4, as twh render and twh export)"}});
+                   {"samples", "N", "MSAA samples (default 0, as twh export)"},
+                   {"fxaa", "on|off", "FXAA pass (default on, as twh export)"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   if (!cmd.positional().empty())
@@ -77,8 +82,10 @@ int runBenchRender(const std::vector<std::string>& args) {
   std::string error;
   const double frames = cmd.number("frames", 1, 100000, error).value_or(300.0);
   if (!error.empty()) return failUsage(error);
-  const double samples = cmd.number("samples", 0, 16, error).value_or(4.0);
+  const double samples = cmd.number("samples", 0, 16, error).value_or(0.0);
   if (!error.empty()) return failUsage(error);
+  const std::string fxaa = cmd.value("fxaa").value_or("on");
+  if (fxaa != "on" && fxaa != "off") return failUsage("--fxaa expects on or off");
 
   const double seconds = (frames + kWarmUpFrames) / 90.0 + 1.0;
   const Motion motion = generateDemoMotion({.seconds = seconds, .seed = 1});
@@ -88,9 +95,9 @@ int runBenchRender(const std::vector<std::string>& args) {
 
   auto session = startGuiSession();
   if (!session) return 2;
-  auto renderer = render::OffscreenRenderer::create(int(samples));
+  auto renderer = render::OffscreenRenderer::create(int(samples), fxaa == "on");
   if (!renderer) return failUsage(renderer.error().text());
-  std::printf("%dx%d, %.0f MSAA samples, %s\n", kWidth, kHeight, samples,
+  std::printf("%dx%d, %.0f MSAA samples, FXAA %s, %s\n", kWidth, kHeight, samples, fxaa.c_str(),
               renderer.value()->description().c_str());
   const auto grid = timeFrames(*renderer.value(), render::Layout::Grid, motion, ghost, mesh.value(),
                                std::size_t(frames));

@@ -2,14 +2,23 @@
 #include "app/cli/Commands.h"
 #include "app/cli/GuiSession.h"
 #include "app/export/ClipExporter.h"
+#include "core/annotations/AnnotationJson.h"
 #include "render/OffscreenRenderer.h"
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
 #include <iostream>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace twh::cli {
 namespace {
@@ -31,6 +40,53 @@ std::optional<std::string> parseSize(const std::string& text, exporter::ExportSe
   return std::nullopt;
 }
 
+namespace fs = std::filesystem;
+
+/// A folder of its own under the system's temporary folder, removed with everything in it.
+struct ScratchFolder {
+  fs::path path;
+  ScratchFolder()
+      : path(fs::temp_directory_path() / ("twh-export-models-" + std::to_string(::getpid()))) {
+    fs::create_directories(path);
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+/// Synthesises the take's fingers with a model file by running `twh-ml synth` (beside this
+/// executable; its stdout goes to /dev/null, its stderr is ours) into `out`; an error
+/// message naming the model when it fails.
+std::optional<std::string> synthesize(const std::string& model, const std::string& bvh,
+                                      const std::optional<std::string>& wav, const fs::path& out) {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  const fs::path ml = (error ? fs::path(".") : self.parent_path()) / "twh-ml";
+  std::vector<std::string> argv{"twh-ml", "synth", "--model", model,
+                                "--bvh",  bvh,     "--out",   out.string()};
+  if (wav) argv.insert(argv.end(), {"--wav", *wav});
+  std::vector<char*> pointers;
+  for (std::string& a : argv)
+    pointers.push_back(a.data());
+  pointers.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t child = 0;
+  const int spawned = posix_spawn(&child, ml.c_str(), &actions, nullptr, pointers.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0)
+    return model + ": cannot run " + ml.string() +
+           " to synthesise with it: " + std::strerror(spawned);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return model + ": twh-ml synth failed on " + bvh + " (its message is above)";
+  return std::nullopt;
+}
+
 } // namespace
 
 int runExport(const std::vector<std::string>& args) {
@@ -45,9 +101,10 @@ int runExport(const std::vector<std::string>& args) {
       "(Ctrl-C or an error leaves nothing).",
       {{"bvh", "FILE", "the take's BVH"},
        {"wav", "FILE", "the take's speech, cut to the range and muxed as AAC (default: silent)"},
-       {"model", "FILE.bvh",
-        "a motion of the same skeleton whose fingers a model synthesised (model files come "
-        "later); up to 3, repeatable",
+       {"model", "FILE",
+        "a model file (.twhm: the take's fingers are synthesised with it by twh-ml synth, from "
+        "--wav when given) or a BVH of the same skeleton whose fingers a model synthesised; up "
+        "to 3, repeatable",
         true},
        {"layout", "LAYOUT",
         "single (default), overlay (models' hands as ghosts over the take) or grid (2x2: the "
@@ -59,9 +116,16 @@ int runExport(const std::vector<std::string>& args) {
        {"fps", "N", "frame rate, up to the take's (default 30)"},
        {"codec", "NAME", "h264 (default; libx264, falls back to mpeg4 when missing) or mpeg4"},
        {"crf", "N", "H.264 quality, 0 (lossless) to 51 (default 20; mpeg4 maps it to a qscale)"},
-       {"samples", "N", "MSAA samples (default 4; 0 turns anti-aliasing off)"},
+       {"samples", "N", "MSAA samples (default 0: FXAA alone, the fastest)"},
+       {"fxaa", "on|off", "FXAA anti-aliasing pass (default on)"},
        {"no-burn-in", "", "leave out the take name, time code and pane labels"},
+       {"burn-in", "annotation",
+        "also burn in each annotation tier's current label (from the take's sidecar "
+        "<take>.annotations.json)"},
        {"no-floor", "", "leave out the floor and its shadow"},
+       {"character", "FILE",
+        "a skinned character model (glTF, FBX, COLLADA...) drawn instead of the generated body, "
+        "bound to the take's joints by name"},
        {"png-dir", "DIR", "write a PNG sequence (and audio.wav) into this new folder instead"},
        {"out", "FILE.mp4", "the MP4 to write"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
@@ -110,22 +174,55 @@ int runExport(const std::vector<std::string>& args) {
     if (!samples) return failUsage(error);
     settings.samples = int(*samples);
   }
+  const std::string fxaa = cmd.value("fxaa").value_or("on");
+  if (fxaa != "on" && fxaa != "off") return failUsage("--fxaa expects on or off");
+  settings.fxaa = fxaa == "on";
   settings.burnIn = !cmd.has("no-burn-in");
+  if (cmd.has("burn-in")) {
+    if (*cmd.value("burn-in") != "annotation")
+      return failUsage("--burn-in expects annotation, not '" + *cmd.value("burn-in") + "'");
+    if (!settings.burnIn) return failUsage("give --burn-in annotation or --no-burn-in, not both");
+    settings.burnInAnnotations = true;
+  }
   settings.floor = !cmd.has("no-floor");
+  settings.character = cmd.value("character").value_or("");
   settings.out = cmd.value("out").value_or("");
   settings.pngDir = cmd.value("png-dir").value_or("");
 
+  std::optional<AnnotationDocument> annotations;
+  if (settings.burnInAnnotations) {
+    const fs::path sidecar = annotationSidecarPath(*cmd.value("bvh"));
+    if (!fs::exists(sidecar))
+      return failUsage(sidecar.string() +
+                       ": no such file; --burn-in annotation reads the take's annotations there");
+    auto read = readAnnotationsJson(sidecar);
+    if (!read) return failUsage(read.error().text());
+    annotations = std::move(read.value());
+  }
+  std::optional<ScratchFolder> scratch;
   std::vector<std::filesystem::path> models;
-  for (const std::string& model : cmd.values("model"))
-    models.emplace_back(model);
+  for (const std::string& model : cmd.values("model")) {
+    if (fs::path(model).extension() != ".twhm") {
+      models.emplace_back(model);
+      continue;
+    }
+    if (!scratch) scratch.emplace();
+    // One folder per model: the BVH's stem is the model's label in the clip.
+    const fs::path folder = scratch->path / std::to_string(models.size());
+    fs::create_directories(folder);
+    models.push_back(folder / (fs::path(model).stem().string() + ".bvh"));
+    if (auto failed = synthesize(model, *cmd.value("bvh"), cmd.value("wav"), models.back()))
+      return failUsage(*failed);
+  }
   auto input = exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models);
   if (!input) return failUsage(input.error().text());
+  if (annotations) input->annotations = std::move(*annotations);
   if (auto range = exporter::validateExport(*input, settings); !range)
     return failUsage(range.error().text());
 
   auto session = startGuiSession();
   if (!session) return 2;
-  auto renderer = render::OffscreenRenderer::create(settings.samples);
+  auto renderer = render::OffscreenRenderer::create(settings.samples, settings.fxaa);
   if (!renderer) return failUsage(renderer.error().text());
   exporter::ExportControl control;
   control.cancel = &interrupted;

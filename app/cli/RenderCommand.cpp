@@ -6,6 +6,7 @@
 #include "core/motion/ForwardKinematics.h"
 #include "render/CameraPresets.h"
 #include "render/DyadPlacement.h"
+#include "render/ImportedCharacter.h"
 #include "render/OffscreenRenderer.h"
 
 #include <QBuffer>
@@ -54,7 +55,11 @@ int runRender(const std::vector<std::string>& args) {
         "as translucent ghost hands; repeatable",
         true},
        {"no-floor", "", "leave out the floor and its shadow"},
-       {"samples", "N", "MSAA samples (default 4; 0 turns anti-aliasing off)"},
+       {"character", "FILE",
+        "a skinned character model (glTF, FBX, COLLADA...) drawn instead of the generated body, "
+        "bound to the skeleton's joints by name (first --bvh)"},
+       {"samples", "N", "MSAA samples (default 4; 0 turns multisampling off)"},
+       {"fxaa", "on|off", "FXAA anti-aliasing pass (default off)"},
        {"out", "FILE.png", "where to write the image"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
@@ -102,6 +107,8 @@ int runRender(const std::vector<std::string>& args) {
     if (!value) return failUsage(error);
     samples = *value;
   }
+  const std::string fxaa = cmd.value("fxaa").value_or("off");
+  if (fxaa != "on" && fxaa != "off") return failUsage("--fxaa expects on or off");
   scene.floor = !cmd.has("no-floor");
 
   std::vector<BvhFile> files;
@@ -123,8 +130,12 @@ int runRender(const std::vector<std::string>& args) {
     frame = std::min(std::size_t(std::llround(*value * first.fps())), first.frameCount - 1);
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
-    auto mesh = render::CharacterMesh::build(files[i].motion.skeleton);
-    if (!mesh) return failUsage(bvhs[i] + ": " + mesh.error().message);
+    auto mesh = i == 0 && cmd.has("character")
+                    ? render::importCharacter(*cmd.value("character"), files[i].motion.skeleton)
+                    : render::CharacterMesh::build(files[i].motion.skeleton);
+    if (!mesh)
+      return failUsage(i == 0 && cmd.has("character") ? mesh.error().text()
+                                                      : bvhs[i] + ": " + mesh.error().message);
     const std::size_t f = std::min(frame, files[i].motion.frameCount - 1);
     scene.characters.push_back(
         {mesh.value(), worldPose(files[i].motion, f), render::kBodyColours[i], {}});
@@ -151,7 +162,7 @@ int runRender(const std::vector<std::string>& args) {
 
   auto session = startGuiSession();
   if (!session) return 2;
-  auto renderer = render::OffscreenRenderer::create(int(samples));
+  auto renderer = render::OffscreenRenderer::create(int(samples), fxaa == "on");
   if (!renderer) return failUsage(renderer.error().text());
 
   std::vector<render::CameraPreset> presets{*preset};

@@ -17,7 +17,11 @@ std::string formatTimeCode(double seconds) {
   return text;
 }
 
-void paintBurnIn(QImage& image, const std::string& takeName, double takeSeconds) {
+namespace {
+
+/// Lines of text on a translucent plate at the image's top or bottom right corner, so they
+/// read over the floor and the background alike.
+void paintPlate(QImage& image, const std::vector<std::string>& lines, bool top) {
   QPainter painter(&image);
   painter.setRenderHint(QPainter::Antialiasing);
   QFont font = painter.font();
@@ -26,13 +30,41 @@ void paintBurnIn(QImage& image, const std::string& takeName, double takeSeconds)
   painter.setFont(font);
   const QFontMetrics metrics(font);
   const int pad = metrics.height() / 3;
-  const QString text = QString::fromStdString(takeName + "   " + formatTimeCode(takeSeconds));
-  const int width = metrics.horizontalAdvance(text) + 2 * pad;
-  const int height = metrics.height() + pad;
-  const QRect box(image.width() - width - pad, image.height() - height - pad, width, height);
+  int width = 0;
+  for (const std::string& line : lines)
+    width = std::max(width, metrics.horizontalAdvance(QString::fromStdString(line)));
+  width += 2 * pad;
+  const int height = int(lines.size()) * metrics.height() + pad;
+  const QRect box(image.width() - width - pad, top ? pad : image.height() - height - pad, width,
+                  height);
   painter.fillRect(box, QColor(255, 255, 255, 170));
   painter.setPen(QColor(40, 40, 45));
-  painter.drawText(box, Qt::AlignCenter, text);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    painter.drawText(QRect(box.left() + pad, box.top() + pad / 2 + int(i) * metrics.height(),
+                           width - 2 * pad, metrics.height()),
+                     Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(lines[i]));
+}
+
+} // namespace
+
+void paintBurnIn(QImage& image, const std::string& takeName, double takeSeconds) {
+  paintPlate(image, {takeName + "   " + formatTimeCode(takeSeconds)}, false);
+}
+
+std::vector<std::string> annotationLines(const AnnotationDocument& annotations,
+                                         double takeSeconds) {
+  const auto ms = std::int64_t(std::floor(takeSeconds * 1000.0));
+  std::vector<std::string> lines;
+  for (const Tier& tier : annotations.tiers()) {
+    const auto index = tier.intervalAt(ms);
+    const std::string& label = index ? tier.intervals[*index].label : std::string();
+    lines.push_back(tier.name + ": " + (label.empty() ? "-" : label));
+  }
+  return lines;
+}
+
+void paintAnnotationBurnIn(QImage& image, const std::vector<std::string>& lines) {
+  if (!lines.empty()) paintPlate(image, lines, true);
 }
 
 } // namespace twh::exporter

@@ -1,7 +1,10 @@
 #pragma once
 
+#include "core/annotations/Annotations.h"
+
 #include <QImage>
 #include <string>
+#include <vector>
 
 namespace twh::exporter {
 
@@ -12,5 +15,13 @@ std::string formatTimeCode(double seconds);
 /// Paints the take's name and the time code of the frame at the image's bottom right, on a
 /// translucent plate so it reads over the floor and the background alike.
 void paintBurnIn(QImage& image, const std::string& takeName, double takeSeconds);
+
+/// One line per tier, "tier: label" with the label of the tier's interval at the time
+/// ("-" when none holds it or it is unlabelled).
+std::vector<std::string> annotationLines(const AnnotationDocument& annotations, double takeSeconds);
+
+/// Paints the lines at the image's top right (pane labels are top left, the ghost legend
+/// bottom left), on the same plate as paintBurnIn's; nothing when there are none.
+void paintAnnotationBurnIn(QImage& image, const std::vector<std::string>& lines);
 
 } // namespace twh::exporter

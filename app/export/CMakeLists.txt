@@ -14,5 +14,5 @@ add_library(twh_export STATIC
 )
 target_include_directories(twh_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twh_export
-  PUBLIC twh_render twh_motion twh_audio Qt6::Gui
+  PUBLIC twh_render twh_motion twh_audio twh_annotations Qt6::Gui
   PRIVATE twh_io twh_takes PkgConfig::FFMPEG Threads::Threads)

@@ -75,6 +75,8 @@ Result<ExportSummary> exportClip(const ExportInput& input, const ExportSettings&
     auto image = renderer.render(scenes, clip->layout(), views, settings.width, settings.height);
     if (!image) return image.error();
     if (settings.burnIn) paintBurnIn(image.value(), input.takeName, range->timeOf(i));
+    if (settings.burnInAnnotations && input.annotations)
+      paintAnnotationBurnIn(image.value(), annotationLines(*input.annotations, range->timeOf(i)));
     summary.renderSeconds += secondsSince(frameStart);
     if (!worker.push(std::move(image.value()))) break;
     if (control.progress) control.progress(i + 1, range->frames);

@@ -3,6 +3,7 @@
 #include "core/motion/ForwardKinematics.h"
 #include "core/motion/Resample.h"
 #include "render/CameraPresets.h"
+#include "render/ImportedCharacter.h"
 
 #include <algorithm>
 
@@ -50,9 +51,15 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
                                                   : "";
   }
   out.panes_ = render::layoutPanes(out.layout_, settings.width, settings.height);
-  auto mesh = render::CharacterMesh::build(input.take.skeleton);
-  if (!mesh) return Error{input.takeName, 0, mesh.error().message};
-  out.mesh_ = mesh.value();
+  if (!settings.character.empty()) {
+    auto mesh = render::importCharacter(settings.character, input.take.skeleton);
+    if (!mesh) return mesh.error();
+    out.mesh_ = mesh.value();
+  } else {
+    auto mesh = render::CharacterMesh::build(input.take.skeleton);
+    if (!mesh) return Error{input.takeName, 0, mesh.error().message};
+    out.mesh_ = mesh.value();
+  }
   out.take_ = sampleClip(input.take, range);
   for (const ModelMotion& model : input.models) {
     out.models_.push_back(sampleClip(model.motion, range));

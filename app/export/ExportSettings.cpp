@@ -61,6 +61,8 @@ Result<ClipRange> validateExport(const ExportInput& input, const ExportSettings&
                         " models were given; a clip shows at most 3");
   if (settings.layout == ExportLayout::Overlay && input.models.empty())
     return settingError("the overlay layout needs at least one model");
+  if (settings.burnInAnnotations && !input.annotations)
+    return settingError("the annotation burn-in needs the take's annotations");
   for (const ModelMotion& model : input.models) {
     if (model.motion.skeleton.names != take.skeleton.names)
       return Error{model.label, 0, "its joints differ from the take's"};

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Error.h"
+#include "core/annotations/Annotations.h"
 #include "core/audio/Audio.h"
 #include "core/motion/Motion.h"
 #include "render/CameraPresets.h"
@@ -45,6 +46,7 @@ struct ExportInput {
   Motion take;
   std::optional<Audio> audio; ///< the take's speech; none gives a silent clip
   std::vector<ModelMotion> models;
+  std::optional<AnnotationDocument> annotations; ///< the take's tiers, for the label burn-in
 };
 
 /// How the clip is made. The range is in seconds of the take; the clip has
@@ -58,12 +60,16 @@ struct ExportSettings {
   int height = 720;
   double fps = 30.0;
   VideoCodec codec = VideoCodec::H264;
-  int crf = 20;    ///< H.264 constant rate factor, 0 (lossless) to 51; MPEG-4 maps it to a qscale
-  int samples = 4; ///< MSAA samples for the OffscreenRenderer the caller creates for it
-  bool burnIn = true;           ///< take name, time code and pane labels painted into the frames
-  bool floor = true;            ///< the floor with its contact shadow
-  std::filesystem::path out;    ///< the MP4 file, written through a temporary and renamed
-  std::filesystem::path pngDir; ///< when set, a PNG sequence into this new folder instead
+  int crf = 20;     ///< H.264 constant rate factor, 0 (lossless) to 51; MPEG-4 maps it to a qscale
+  int samples = 0;  ///< MSAA samples for the OffscreenRenderer the caller creates for it
+  bool fxaa = true; ///< FXAA pass of that renderer (on llvmpipe a fraction of MSAA's cost)
+  bool burnIn = true;              ///< take name, time code and pane labels painted into the frames
+  bool burnInAnnotations = false;  ///< also each tier's current label (needs input.annotations)
+  bool floor = true;               ///< the floor with its contact shadow
+  std::filesystem::path character; ///< a skinned model (render::importCharacter) drawn instead
+                                   ///< of the generated body; empty: the generated one
+  std::filesystem::path out;       ///< the MP4 file, written through a temporary and renamed
+  std::filesystem::path pngDir;    ///< when set, a PNG sequence into this new folder instead
 };
 
 /// The frames of a clip: count frames at `fps` from `from` seconds of the take.
@@ -78,7 +84,8 @@ struct ClipRange {
 /// Checks the settings against the input before anything is rendered: range within the
 /// take, at least one frame, size within 640x360 to 1920x1080 and even (yuv420p), fps
 /// above 0 and at most the take's, CRF 0 to 51, an output (MP4 or PNG folder, not both),
-/// at most three models whose skeleton matches the take's, overlay with at least one.
+/// at most three models whose skeleton matches the take's, overlay with at least one,
+/// annotations when their burn-in is asked for.
 /// The error says which setting is wrong and what it accepts.
 Result<ClipRange> validateExport(const ExportInput& input, const ExportSettings& settings);
 

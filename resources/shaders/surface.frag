@@ -24,8 +24,16 @@ void main() {
   float nearFloor = clamp((vWorld.y - uFloor) / (25.0 * uUnit), 0.0, 1.0);
   ambient *= mix(0.55, 1.0, nearFloor);
   vec3 h = normalize(uKeyDirection + v);
-  float specular = pow(max(dot(n, h), 0.0), 32.0) * 0.12 * key;
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.18;
+  // Powers by multiplication: a software rasteriser pays for pow() on every pixel.
+  float highlight = max(dot(n, h), 0.0);
+  highlight *= highlight; // ^2
+  highlight *= highlight; // ^4
+  highlight *= highlight; // ^8
+  highlight *= highlight; // ^16
+  highlight *= highlight; // ^32
+  float specular = highlight * 0.12 * key;
+  float edge = 1.0 - max(dot(n, v), 0.0);
+  float rim = edge * edge * edge * 0.18;
   vec3 light = ambient * 0.55 + key * vec3(1.0, 0.96, 0.90) * 0.85 + fill * vec3(0.75, 0.82, 1.0) * 0.22;
   vec3 colour = uColour.rgb * light + vec3(specular) + rim * sky;
   fragColour = vec4(pow(clamp(colour, 0.0, 1.0), vec3(1.0 / 2.2)), uColour.a);

@@ -4,4 +4,4 @@ twh_add_test(test_export_settings SOURCES test_export_settings.cpp LIBS twh_expo
 twh_add_test(test_export XVFB SOURCES test_export.cpp
   LIBS twh_export twh_takes nlohmann_json::nlohmann_json)
 twh_add_test(test_export_cli XVFB SOURCES test_export_cli.cpp LIBS Qt6::Gui nlohmann_json::nlohmann_json)
-add_dependencies(test_export_cli twh)
+add_dependencies(test_export_cli twh twh-ml)

@@ -36,7 +36,7 @@ ScratchFolder& scratch() {
 /// A 5-second demo take with its voice, and up to three other demo motions as models.
 ExportInput demoInput(std::size_t models = 0) {
   DemoTake take = generateDemoTake({.seconds = 5.0, .seed = 1});
-  ExportInput input{"take1_demo", std::move(take.motion), std::move(take.voice), {}};
+  ExportInput input{"take1_demo", std::move(take.motion), std::move(take.voice), {}, std::nullopt};
   for (std::size_t m = 0; m < models; ++m)
     input.models.push_back(
         {"model " + std::to_string(m + 1), generateDemoMotion({.seconds = 5.0, .seed = 2 + m})});
@@ -197,4 +197,30 @@ TEST_CASE("an unwritable output is refused naming it, before anything is rendere
   CHECK(summary.error().text() ==
         settings.out.string() + ": cannot write: No such file or directory");
   CHECK(frames == 0);
+}
+
+TEST_CASE("annotation labels are burnt in at the top right, and only when asked for") {
+  ExportInput input = demoInput();
+  AnnotationDocument annotations;
+  REQUIRE(annotations.addTier({"gesture", "", std::nullopt, {{0, 5000, "beat", ""}}}).ok());
+  input.annotations = annotations;
+  ExportSettings settings = smallClip(1.0, 1.1, "");
+  settings.out.clear();
+  settings.fps = 10;
+  settings.pngDir = scratch().path / "plain";
+  REQUIRE(exportClip(input, settings, renderer()).ok());
+  settings.burnInAnnotations = true;
+  settings.pngDir = scratch().path / "labelled";
+  REQUIRE(exportClip(input, settings, renderer()).ok());
+  const QImage plain(QString::fromStdString((scratch().path / "plain/frame_000000.png").string()));
+  const QImage labelled(
+      QString::fromStdString((scratch().path / "labelled/frame_000000.png").string()));
+  REQUIRE(plain.size() == labelled.size());
+  int topRight = 0, elsewhere = 0;
+  for (int y = 0; y < plain.height(); ++y)
+    for (int x = 0; x < plain.width(); ++x)
+      (y < plain.height() / 4 && x >= plain.width() * 2 / 3 ? topRight : elsewhere) +=
+          plain.pixel(x, y) != labelled.pixel(x, y);
+  CHECK(topRight > 200);
+  CHECK(elsewhere == 0);
 }

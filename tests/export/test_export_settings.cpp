@@ -145,3 +145,23 @@ TEST_CASE("time codes are hours, minutes, seconds and milliseconds") {
   CHECK(formatTimeCode(3600.0 + 61.0) == "01:01:01.000");
   CHECK(formatTimeCode(-2.0) == "00:00:00.000");
 }
+
+TEST_CASE("the annotation burn-in shows each tier's label at the frame's time") {
+  AnnotationDocument annotations;
+  Tier gesture{"gesture", "", std::nullopt, {{1000, 2000, "beat", ""}, {2000, 2500, "", ""}}};
+  Tier speech{"speech", "", std::nullopt, {{0, 1500, "yes", ""}}};
+  REQUIRE(annotations.addTier(gesture).ok());
+  REQUIRE(annotations.addTier(speech).ok());
+  CHECK(annotationLines(annotations, 0.5) == std::vector<std::string>{"gesture: -", "speech: yes"});
+  CHECK(annotationLines(annotations, 1.2) ==
+        std::vector<std::string>{"gesture: beat", "speech: yes"});
+  CHECK(annotationLines(annotations, 2.2) == std::vector<std::string>{"gesture: -", "speech: -"});
+  CHECK(annotationLines(AnnotationDocument{}, 1.0).empty());
+
+  ExportInput input = demoInput();
+  ExportSettings settings = mp4Settings();
+  settings.burnInAnnotations = true;
+  CHECK(refusal(input, settings) == "the annotation burn-in needs the take's annotations");
+  input.annotations = annotations;
+  CHECK(refusal(input, settings).empty());
+}

@@ -4,3 +4,6 @@ twh_add_test(test_render_geometry
           test_dyad_placement.cpp
   LIBS twh_render twh_takes)
 twh_add_test(test_render XVFB SOURCES test_render.cpp LIBS twh_render twh_takes)
+# Character models imported with Assimp (tests/data/character), bound to BVH skeletons.
+twh_add_test(test_imported_character XVFB SOURCES test_imported_character.cpp
+  LIBS twh_render twh_takes)

@@ -254,3 +254,35 @@ TEST_CASE("requests the renderer cannot honour are refused") {
   CHECK_FALSE(renderer().render(scene, Layout::Single, {&view, 1}, 8, 240).ok());
   CHECK_FALSE(renderer().render(scene, Layout::Single, {&view, 1}, 320, 9000).ok());
 }
+
+TEST_CASE("FXAA smooths the character's edges as 4x MSAA does") {
+  Scene scene = demoScene();
+  scene.floor = false; // its grid lines are smoothed in floor.frag already
+  const Camera camera = preset(CameraPreset::Front, scene);
+  const QImage multisampled = draw(scene, camera); // also starts the QGuiApplication
+  auto plain = OffscreenRenderer::create(0, false);
+  auto smoothed = OffscreenRenderer::create(0, true);
+  REQUIRE(plain.ok());
+  REQUIRE(smoothed.ok());
+  const SceneView view{camera, ""};
+  const QImage aliased =
+      plain.value()->render(scene, Layout::Single, {&view, 1}, kWidth, kHeight).value();
+  const QImage fxaa =
+      smoothed.value()->render(scene, Layout::Single, {&view, 1}, kWidth, kHeight).value();
+  // Jagged edges are steps between neighbours: smoothing lowers the sum of the steps.
+  auto steps = [](const QImage& image) {
+    long total = 0;
+    for (int y = 0; y + 1 < image.height(); ++y)
+      for (int x = 0; x + 1 < image.width(); ++x)
+        total += channelDistance(image.pixel(x, y), image.pixel(x + 1, y)) +
+                 channelDistance(image.pixel(x, y), image.pixel(x, y + 1));
+    return total;
+  };
+  const long jagged = steps(aliased), fxaaSteps = steps(fxaa), msaaSteps = steps(multisampled);
+  INFO("steps: aliased " << jagged << ", FXAA " << fxaaSteps << ", MSAA " << msaaSteps);
+  CHECK(msaaSteps < jagged * 98 / 100);
+  CHECK(fxaaSteps < jagged * 98 / 100);
+  // It changes edges only: most pixels are as drawn.
+  CHECK(differing(fxaa, aliased, {}, 12) > 100);
+  CHECK(differing(fxaa, aliased, {}, 12) < kWidth * kHeight / 20);
+}

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "core/Error.h"
+
+#include <memory>
+#include <span>
+
+class QOpenGLShaderProgram;
+class QOpenGLExtraFunctions;
+
+namespace twh::render {
+
+/// Anti-aliasing as a post pass (FXAA, fxaa.frag): smooths the edges of a rendered image
+/// for a fraction of what multisampling costs on a software rasteriser. Owns its GL
+/// objects: initialize() and release() with the same context current.
+class FxaaPass {
+public:
+  FxaaPass();
+  ~FxaaPass();
+  FxaaPass(const FxaaPass&) = delete;
+  FxaaPass& operator=(const FxaaPass&) = delete;
+
+  /// Compiles the shader; the error carries the compiler's log.
+  Result<Done> initialize(QOpenGLExtraFunctions& gl);
+  /// Frees the GL objects; safe to call twice or before initialize().
+  void release();
+
+  /// A rectangle of the image in OpenGL's convention (origin bottom left).
+  struct Region {
+    int x = 0, y = 0, width = 0, height = 0;
+  };
+
+  /// Draws the smoothed `texture` (an RGBA image of width x height) into the regions of
+  /// the framebuffer bound now (of the same size), which holds the unsmoothed image
+  /// elsewhere: only where something has edges to smooth need the pass be paid for.
+  void apply(unsigned texture, int width, int height, std::span<const Region> regions);
+
+private:
+  QOpenGLExtraFunctions* gl_ = nullptr;
+  std::unique_ptr<QOpenGLShaderProgram> program_;
+  unsigned emptyVao_ = 0;
+};
+
+} // namespace twh::render
