@@ -4,6 +4,7 @@
 #include "app/studio/MainWindow.h"
 #include "app/studio/ModelsPanel.h"
 #include "app/studio/TimelineView.h"
+#include "app/studio/Viewport.h"
 #include "core/annotations/AnnotationJson.h"
 
 #include <QAction>
@@ -31,6 +32,19 @@ QMenu* menuTitled(QMainWindow& window, const QString& title) {
 }
 
 } // namespace
+
+QStringList labelsAt(const AnnotationDocument& document, std::int64_t timeMs) {
+  QStringList lines;
+  for (const Tier& tier : document.tiers()) {
+    const auto index = tier.intervalAt(timeMs);
+    if (!index) continue;
+    const std::string& label = tier.intervals[*index].label;
+    lines << QStringLiteral("%1: %2").arg(QString::fromStdString(tier.name),
+                                          label.empty() ? QObject::tr("(no label)")
+                                                        : QString::fromStdString(label));
+  }
+  return lines;
+}
 
 std::optional<std::string> askLabel(QWidget* parent, const Tier& tier, const Interval& interval) {
   bool ok = false;
@@ -104,8 +118,13 @@ AnnotationEditor::AnnotationEditor(MainWindow& window)
   // Showing model results rebuilds the timeline's rows; put the tiers back after them.
   connect(&window.models(), &ModelsPanel::resultsChanged, this, &AnnotationEditor::rebuildTracks);
   connect(&session_, &AnnotationSession::changed, this, &AnnotationEditor::documentChanged);
+  connect(&session_, &AnnotationSession::changed, this, &AnnotationEditor::showLabelsAtPlayhead);
+  connect(&window.transport(), &Transport::timeChanged, this,
+          &AnnotationEditor::showLabelsAtPlayhead);
   connect(&session_, &AnnotationSession::selectionChanged, &window.timeline(),
           qOverload<>(&QWidget::update));
+  connect(&session_, &AnnotationSession::selectionChanged, this,
+          &AnnotationEditor::showCurrentTier);
   connect(&session_, &AnnotationSession::refused, this,
           [this](const QString& message) { window_.statusBar()->showMessage(message, 8000); });
   connect(&session_, &AnnotationSession::saveFailed, this, [this](const QString& message) {
@@ -145,6 +164,20 @@ void AnnotationEditor::rebuildTracks() {
   const double fps = window_.transport().fps();
   for (std::size_t i = 0; i < session_.document().tiers().size(); ++i)
     timeline.addTrack(std::make_unique<AnnotationTrack>(session_, i, fps, prompt_));
+}
+
+void AnnotationEditor::showLabelsAtPlayhead() {
+  window_.viewport().setAnnotationLabels(labelsAt(session_.document(), playheadMs()));
+}
+
+void AnnotationEditor::showCurrentTier() {
+  const auto tier = session_.currentTier();
+  if (!tier) return;
+  TimelineView& timeline = window_.timeline();
+  for (std::size_t i = 0; i < timeline.trackCount(); ++i) {
+    const auto* track = dynamic_cast<const AnnotationTrack*>(&timeline.track(i));
+    if (track && track->tierIndex() == *tier) timeline.ensureTrackVisible(i);
+  }
 }
 
 void AnnotationEditor::documentChanged() {

@@ -4,6 +4,7 @@
 #include "app/studio/AnnotationTrack.h"
 
 #include <QObject>
+#include <QStringList>
 
 class QAction;
 class QDockWidget;
@@ -36,6 +37,10 @@ private:
   void takeOpened();
   void rebuildTracks();
   void documentChanged();
+  /// Puts the labels under the playhead into the 3D view's corner.
+  void showLabelsAtPlayhead();
+  /// Scrolls the timeline to the current tier's row (a tier picked in the dock).
+  void showCurrentTier();
   void importAnnotations();
   void exportAnnotations();
   std::int64_t playheadMs() const;
@@ -46,6 +51,9 @@ private:
   QDockWidget* dock_;
   LabelPrompt prompt_;
 };
+
+/// "tier: label" for each tier with an interval at `timeMs`, in tier order.
+QStringList labelsAt(const AnnotationDocument& document, std::int64_t timeMs);
 
 /// The default label prompt: a list of the vocabulary, or a line of text.
 std::optional<std::string> askLabel(QWidget* parent, const Tier& tier, const Interval& interval);

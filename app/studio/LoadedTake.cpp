@@ -26,6 +26,14 @@ Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
   take->motion = std::move(bvh->motion);
   take->warnings = std::move(bvh->warnings);
   take->fingers = detectFingers(take->motion);
+  if (files.partnerBvh) {
+    if (!progress(30, "Reading the partner's motion")) return cancelled;
+    auto partner = readBvh(*files.partnerBvh, readOptions);
+    if (partner)
+      take->partner = std::move(partner->motion);
+    else
+      take->warnings.push_back("partner not loaded: " + partner.error().text());
+  }
 
   if (files.wav) {
     if (!progress(45, "Reading audio")) return cancelled;

@@ -23,6 +23,8 @@ struct TakeFiles {
   std::filesystem::path bvh;
   std::optional<std::filesystem::path> wav;
   std::optional<std::filesystem::path> tsv;
+  /// The other participant of a dyadic take, drawn beside the first; none for one person.
+  std::optional<std::filesystem::path> partnerBvh;
 };
 
 /// Everything the studio shows of an open take, immutable once loaded and shared between
@@ -36,6 +38,7 @@ struct LoadedTake {
   std::optional<FeatureTrack> features; ///< 100 frames a second, from the audio
   WaveformPyramid waveform;             ///< over audio->samples
   std::vector<TranscriptWord> words;
+  std::optional<Motion> partner; ///< the other participant's motion (files.partnerBvh)
   std::vector<std::string> warnings;
 
   /// The longer of the motion and the audio.
@@ -47,8 +50,8 @@ using LoadProgress = std::function<bool(int percent, const std::string& stage)>;
 
 /// Reads the BVH, audio and transcript, extracts the features and builds the waveform
 /// pyramid, reporting each stage. Refuses a BVH readBvh refuses (with its message) and a
-/// cancelled load (message "cancelled"); problems with the audio or transcript become
-/// warnings.
+/// cancelled load (message "cancelled"); problems with the audio, the transcript or the
+/// partner's BVH become warnings.
 Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
                                                    const LoadProgress& progress);
 

@@ -1,11 +1,13 @@
 #include "app/studio/MainWindow.h"
 
+#include "app/studio/AboutText.h"
 #include "app/studio/AnnotationEditor.h"
 #include "app/studio/AudioClock.h"
 #include "app/studio/FingerErrorTrack.h"
 #include "app/studio/InspectorPanel.h"
 #include "app/studio/ModelsPanel.h"
 #include "app/studio/PlaybackStatus.h"
+#include "app/studio/ShortcutsDialog.h"
 #include "app/studio/TakeBrowser.h"
 #include "app/studio/TimelineTracks.h"
 #include "app/studio/TimelineView.h"
@@ -20,6 +22,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -88,6 +91,18 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
   connect(timeline_, &TimelineView::selectionChanged, models_, &ModelsPanel::setSelection);
   connect(models_, &ModelsPanel::resultsChanged, this, &MainWindow::showModelResults);
   connect(browser_, &TakeBrowser::openRequested, this, &MainWindow::openTake);
+  connect(&clipExport_, &ClipExportJob::progress, this, [this](int done, int total) {
+    if (!exportProgress_) return;
+    exportProgress_->setMaximum(total);
+    exportProgress_->setValue(done);
+  });
+  connect(&clipExport_, &ClipExportJob::finished, this, &MainWindow::clipExportFinished);
+  connect(viewport_, &Viewport::hoveredJointChanged, this, [this](const QString& joint) {
+    if (joint.isEmpty())
+      statusBar()->clearMessage();
+    else
+      statusBar()->showMessage(tr("Joint: %1").arg(joint));
+  });
 
   annotations_ = new AnnotationEditor(*this);
   // One tabbed stack on the right, so the side docks' minimum heights do not squeeze the
@@ -105,6 +120,7 @@ MainWindow::~MainWindow() {
   transport_.pause();
   jobs_.cancel();
   folderJobs_.cancel();
+  clipExport_.cancel();
 }
 
 bool MainWindow::audioPlayback() const {
@@ -163,6 +179,8 @@ void MainWindow::createActions() {
     if (!path.isEmpty()) pairAudio(path);
   });
   openDemoAction_ = action(tr("Open &Demo Take"), {}, &MainWindow::openDemoTake);
+  exportClipAction_ =
+      action(tr("&Export Clip..."), QKeySequence(tr("Ctrl+E")), &MainWindow::showExportDialog);
   quitAction_ = action(tr("&Quit"), QKeySequence::Quit, &QWidget::close);
 
   playAction_ =
@@ -215,6 +233,8 @@ void MainWindow::createMenus() {
   file->addAction(openAudioAction_);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addAction(openDemoAction_);
+  file->addSeparator();
+  file->addAction(exportClipAction_);
   file->addSeparator();
   file->addAction(quitAction_);
 
@@ -270,7 +290,8 @@ void MainWindow::createMenus() {
     view->addAction(dock->toggleViewAction());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
+  help->addAction(tr("&Keyboard Shortcuts"), QKeySequence::HelpContents, this,
+                  &MainWindow::showShortcuts);
   help->addAction(tr("&About TWH Studio"), this, &MainWindow::showAbout);
 
   QToolBar* tools = addToolBar(tr("Main"));
@@ -289,15 +310,20 @@ void MainWindow::createMenus() {
 }
 
 void MainWindow::restoreSettings() {
-  if (settings_->status() != QSettings::NoError ||
-      settings_->value(QStringLiteral("version"), kSettingsVersion).toInt() != kSettingsVersion)
-    statusBar()->showMessage(tr("The settings file could not be read; defaults are used"), 8000);
   const bool geometry =
       restoreGeometry(settings_->value(QStringLiteral("window/geometry")).toByteArray());
   const bool state = restoreState(settings_->value(QStringLiteral("window/state")).toByteArray(),
                                   kSettingsVersion);
   restoredLayout_ = geometry && state;
   if (!geometry) resize(1500, 920);
+  // QSettings reads ini-shaped garbage without an error, so keys without our version number,
+  // or a saved layout that does not restore, count as damage too (no keys: a first start).
+  const bool unversioned = !settings_->allKeys().isEmpty() &&
+                           settings_->value(QStringLiteral("version")).toInt() != kSettingsVersion;
+  const bool brokenLayout =
+      settings_->contains(QStringLiteral("window/geometry")) && !restoredLayout_;
+  if (settings_->status() != QSettings::NoError || unversioned || brokenLayout)
+    statusBar()->showMessage(tr("The settings file could not be read; defaults are used"), 8000);
   const QVariant recent = settings_->value(QStringLiteral("recentFiles"));
   if (recent.canConvert<QStringList>()) recent_ = recent.toStringList().mid(0, kMaxRecent);
   rebuildRecentMenu();
@@ -391,23 +417,16 @@ void MainWindow::showError(const QString& title, const QString& message) {
 }
 
 void MainWindow::showShortcuts() {
-  QString text = QStringLiteral("<table>");
-  for (QAction* a : actions())
-    if (!a->shortcut().isEmpty())
-      text += QStringLiteral("<tr><td><b>%1</b></td><td>&nbsp;&nbsp;%2</td></tr>")
-                  .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
-                       a->text().remove('&').toHtmlEscaped());
-  text += QStringLiteral("<tr><td><b>Ctrl+Wheel</b></td><td>&nbsp;&nbsp;Zoom the timeline</td></tr>"
-                         "<tr><td><b>Drag</b></td><td>&nbsp;&nbsp;Select a range on the "
-                         "timeline</td></tr></table>");
-  QMessageBox::information(this, tr("Keyboard Shortcuts"), text);
+  std::vector<ShortcutRow> rows = actionShortcutRows(windowActions(*this));
+  for (ShortcutRow& row : mouseBindingRows())
+    rows.push_back(std::move(row));
+  auto* dialog = new ShortcutsDialog(rows, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
 }
 
 void MainWindow::showAbout() {
-  QMessageBox::about(this, tr("About TWH Studio"),
-                     tr("<b>TWH Studio</b> %1<br>Motion, speech and finger synthesis for the "
-                        "Talking With Hands data.<br><br>Qt %2 (built with %3)")
-                         .arg(QApplication::applicationVersion(), qVersion(), QT_VERSION_STR));
+  QMessageBox::about(this, tr("About TWH Studio"), aboutText(viewport_->glDescription()));
 }
 
 } // namespace twh::studio

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "app/studio/BackgroundJob.h"
+#include "app/studio/ClipExportJob.h"
 #include "app/studio/LoadedTake.h"
 #include "app/studio/PlaybackClock.h"
 #include "app/studio/Transport.h"
@@ -8,6 +9,7 @@
 #include <QAudioDevice>
 #include <QList>
 #include <QMainWindow>
+#include <QPointer>
 #include <QString>
 #include <QStringList>
 #include <memory>
@@ -16,6 +18,7 @@ class QAction;
 class QActionGroup;
 class QDockWidget;
 class QMenu;
+class QProgressDialog;
 class QSettings;
 
 namespace twh::studio {
@@ -71,6 +74,11 @@ public:
   /// Annotation tiers of the open take: the session with its undo stack and sidecar.
   AnnotationEditor& annotations() { return *annotations_; }
   ModelsPanel& models() { return *models_; }
+  /// File > Export Clip: opens the export form (window-modal, not blocking) over the
+  /// selection or the whole take, with the 3D view's camera and layout; accepting it starts
+  /// the export in the background with a progress dialog and Cancel.
+  void showExportDialog();
+  ClipExportJob& clipExports() { return clipExport_; }
   /// Compare mode (View > Compare): the 3D view split into captured and three models.
   void setCompareMode(bool on);
   bool compareMode() const;
@@ -114,6 +122,8 @@ private:
   void showShortcuts();
   void showAbout();
   void showModelResults();
+  void startClipExport(const exporter::ExportSettings& settings);
+  void clipExportFinished(const QString& output, const QString& error, bool cancelled);
 
   StudioEnvironment environment_;
   std::unique_ptr<QSettings> settings_;
@@ -122,6 +132,8 @@ private:
   Transport transport_;
   BackgroundJob jobs_;
   BackgroundJob folderJobs_;
+  ClipExportJob clipExport_;
+  QPointer<QProgressDialog> exportProgress_;
   std::shared_ptr<const LoadedTake> take_;
 
   Viewport* viewport_ = nullptr;
@@ -142,6 +154,7 @@ private:
   QAction* openFolderAction_ = nullptr;
   QAction* openAudioAction_ = nullptr;
   QAction* openDemoAction_ = nullptr;
+  QAction* exportClipAction_ = nullptr;
   QAction* quitAction_ = nullptr;
   QAction* playAction_ = nullptr;
   QAction* loopAction_ = nullptr;

@@ -35,14 +35,14 @@ TakeFiles pairedFiles(const fs::path& bvh) {
   limits.maxDepth = 3;
   if (auto scan = scanTakes(root.empty() ? fs::path(".") : root, limits)) {
     for (const Take& take : scan->takes)
-      for (const TakeParticipant& participant : take.participants)
-        if (sameFile(participant.bvh, bvh)) {
-          TakeFiles files{take.name, bvh, participant.wav, participant.tsv};
-          if (take.participants.size() > 1) files.name += " (" + participant.role + ")";
+      for (std::size_t p = 0; p < take.participants.size(); ++p)
+        if (sameFile(take.participants[p].bvh, bvh)) {
+          TakeFiles files = participantFiles(take, p);
+          files.bvh = bvh;
           return files;
         }
   }
-  return TakeFiles{bvh.stem().string(), bvh, std::nullopt, std::nullopt};
+  return TakeFiles{bvh.stem().string(), bvh, std::nullopt, std::nullopt, std::nullopt};
 }
 
 FolderSummary summarizeFolder(const fs::path& folder, JobControl& control) {
@@ -96,7 +96,7 @@ void MainWindow::openPaths(const QStringList& paths) {
   if (!bvh.isEmpty() && audio.isEmpty() && transcript.isEmpty()) {
     openMotionFile(bvh);
   } else if (!bvh.isEmpty()) {
-    TakeFiles files{QFileInfo(bvh).completeBaseName().toStdString(), absolute(bvh), {}, {}};
+    TakeFiles files{QFileInfo(bvh).completeBaseName().toStdString(), absolute(bvh), {}, {}, {}};
     if (!audio.isEmpty()) files.wav = absolute(audio);
     if (!transcript.isEmpty()) files.tsv = absolute(transcript);
     openTake(files);
@@ -162,9 +162,7 @@ void MainWindow::openFolder(const QString& path, bool remember) {
         browserDock_->raise();
         if (remember) addRecent(QFileInfo(path).absoluteFilePath());
         if (!take_ && !jobs_.isRunning() && !summary->scan.takes.empty()) {
-          const Take& first = summary->scan.takes.front();
-          const TakeParticipant& participant = first.participants.front();
-          openTake(TakeFiles{first.name, participant.bvh, participant.wav, participant.tsv});
+          openTake(participantFiles(summary->scan.takes.front(), 0));
         }
         statusBar()->showMessage(tr("%1 takes, %2 unpaired files in %3")
                                      .arg(summary->scan.takes.size())
@@ -180,7 +178,8 @@ void MainWindow::openDemoTake() {
   const DemoTakePaths paths = demoTakePaths(dir, 1, true);
   if (fs::exists(paths.bvh) && fs::exists(paths.wav)) {
     openFolder(QString::fromStdString(dir.string()), false);
-    openTake(TakeFiles{tr("Demo take").toStdString(), paths.bvh, paths.wav, std::nullopt});
+    openTake(
+        TakeFiles{tr("Demo take").toStdString(), paths.bvh, paths.wav, std::nullopt, std::nullopt});
     return;
   }
   auto written = std::make_shared<Result<DemoTakePaths>>(Error{});
@@ -206,7 +205,7 @@ void MainWindow::openDemoTake() {
         }
         openFolder(QString::fromStdString(written->value().bvh.parent_path().string()), false);
         openTake(TakeFiles{tr("Demo take").toStdString(), written->value().bvh,
-                           written->value().wav, std::nullopt});
+                           written->value().wav, std::nullopt, std::nullopt});
       });
 }
 

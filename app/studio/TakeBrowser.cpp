@@ -130,15 +130,20 @@ int TakeBrowser::takeRowCount() const {
   return int(summary_.scan.takes.size());
 }
 
+TakeFiles participantFiles(const Take& take, std::size_t index) {
+  const TakeParticipant& participant = take.participants.at(index);
+  TakeFiles files{take.name, participant.bvh, participant.wav, participant.tsv, std::nullopt};
+  if (take.participants.size() > 1) files.name += " (" + participant.role + ")";
+  if (take.participants.size() == 2) files.partnerBvh = take.participants.at(1 - index).bvh;
+  return files;
+}
+
 void TakeBrowser::activate(QTreeWidgetItem* item) {
   const int takeIndex = item->data(kName, kTakeRole).toInt();
   if (takeIndex < 0) return;
   const Take& take = summary_.scan.takes.at(std::size_t(takeIndex));
   const int participantIndex = std::max(0, item->data(kName, kParticipantRole).toInt());
-  const TakeParticipant& participant = take.participants.at(std::size_t(participantIndex));
-  TakeFiles files{take.name, participant.bvh, participant.wav, participant.tsv};
-  if (take.participants.size() > 1) files.name += " (" + participant.role + ")";
-  emit openRequested(files);
+  emit openRequested(participantFiles(take, std::size_t(participantIndex)));
 }
 
 } // namespace twh::studio

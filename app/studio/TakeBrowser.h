@@ -11,6 +11,10 @@ class QTreeWidgetItem;
 
 namespace twh::studio {
 
+/// The files to open for participant `index` of a scanned take: its BVH, WAV and TSV,
+/// named "take (role)" in a dyadic take, whose other participant becomes the partner.
+TakeFiles participantFiles(const Take& take, std::size_t index);
+
 /// The takes of an opened folder: one row per take (name, duration, participants, fingers
 /// yes/no/unknown, audio yes/no), a child row per participant of a dyadic take, and a row
 /// listing the WAV and TSV files no BVH claimed. Double-click opens a take (its first

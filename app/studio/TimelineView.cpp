@@ -2,6 +2,7 @@
 
 #include "app/studio/TimeFormat.h"
 
+#include <QApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
@@ -15,10 +16,12 @@ namespace twh::studio {
 namespace {
 constexpr int kDragThreshold = 3;
 constexpr double kWheelZoomPerNotch = 1.25;
+constexpr int kVerticalStepPixels = 20;
 } // namespace
 
 TimelineView::TimelineView(QWidget* parent)
-    : QWidget(parent), scrollBar_(new QScrollBar(Qt::Horizontal, this)) {
+    : QWidget(parent), scrollBar_(new QScrollBar(Qt::Horizontal, this)),
+      verticalBar_(new QScrollBar(Qt::Vertical, this)) {
   setMinimumHeight(kRulerHeight + 80);
   setFocusPolicy(Qt::ClickFocus);
   setAttribute(Qt::WA_OpaquePaintEvent);
@@ -29,6 +32,9 @@ TimelineView::TimelineView(QWidget* parent)
     scale_ = scale_.clamped(duration_, contentWidth());
     update();
   });
+  verticalBar_->hide();
+  verticalBar_->setSingleStep(kVerticalStepPixels);
+  connect(verticalBar_, &QScrollBar::valueChanged, this, qOverload<>(&QWidget::update));
 }
 
 TimelineView::~TimelineView() = default;
@@ -42,12 +48,14 @@ void TimelineView::setDuration(double seconds) {
 
 void TimelineView::addTrack(std::unique_ptr<TimelineTrack> track) {
   tracks_.push_back(std::move(track));
+  layoutScrollBars();
   update();
 }
 
 void TimelineView::clearTracks() {
   grabbed_ = nullptr;
   tracks_.clear();
+  layoutScrollBars();
   update();
 }
 
@@ -55,6 +63,7 @@ void TimelineView::removeTracks(const std::function<bool(const TimelineTrack&)>&
   if (grabbed_ && remove(*grabbed_)) grabbed_ = nullptr;
   std::erase_if(tracks_,
                 [&](const std::unique_ptr<TimelineTrack>& track) { return remove(*track); });
+  layoutScrollBars();
   update();
 }
 
@@ -66,7 +75,59 @@ void TimelineView::setScale(const TimelineScale& scale) {
 }
 
 int TimelineView::contentWidth() const {
-  return std::max(1, width() - kHeaderWidth);
+  const int bar = verticalBar_->isHidden() ? 0 : verticalBar_->sizeHint().width();
+  return std::max(1, width() - kHeaderWidth - bar);
+}
+
+int TimelineView::tracksViewportHeight() const {
+  return std::max(0, height() - kRulerHeight - scrollBar_->sizeHint().height());
+}
+
+int TimelineView::tracksHeight() const {
+  int total = 0;
+  for (const auto& track : tracks_)
+    total += track->preferredHeight();
+  return total;
+}
+
+int TimelineView::verticalOffset() const {
+  return verticalBar_->isHidden() ? 0 : verticalBar_->value();
+}
+
+int TimelineView::maxVerticalOffset() const {
+  return std::max(0, tracksHeight() - tracksViewportHeight());
+}
+
+void TimelineView::setVerticalOffset(int pixels) {
+  verticalBar_->setValue(std::clamp(pixels, 0, maxVerticalOffset()));
+}
+
+void TimelineView::ensureTrackVisible(std::size_t index) {
+  const Row row = layoutRows().at(index);
+  const int viewportBottom = kRulerHeight + tracksViewportHeight();
+  if (row.top < kRulerHeight)
+    setVerticalOffset(verticalOffset() - (kRulerHeight - row.top));
+  else if (row.top + row.height > viewportBottom)
+    setVerticalOffset(verticalOffset() +
+                      std::min(row.top + row.height - viewportBottom, row.top - kRulerHeight));
+}
+
+void TimelineView::layoutScrollBars() {
+  const bool wasShown = !verticalBar_->isHidden();
+  const int viewport = tracksViewportHeight();
+  const bool show = tracksHeight() > viewport;
+  verticalBar_->setRange(0, maxVerticalOffset());
+  verticalBar_->setPageStep(std::max(1, viewport));
+  verticalBar_->setVisible(show);
+  const int barWidth = verticalBar_->sizeHint().width();
+  verticalBar_->setGeometry(width() - barWidth, kRulerHeight, barWidth, viewport);
+  const int barHeight = scrollBar_->sizeHint().height();
+  scrollBar_->setGeometry(kHeaderWidth, height() - barHeight, contentWidth(), barHeight);
+  if (show == wasShown) return;
+  if (fitted_)
+    fitAll();
+  else
+    setScale(scale_);
 }
 
 double TimelineView::widgetXOf(double seconds) const {
@@ -114,12 +175,9 @@ void TimelineView::clearSelection() {
 
 std::vector<TimelineView::Row> TimelineView::layoutRows() const {
   std::vector<Row> rows;
-  const int available = height() - kRulerHeight - scrollBar_->height();
-  int wanted = 0;
-  for (const auto& track : tracks_)
-    wanted += track->preferredHeight();
-  const double stretch = wanted > 0 ? std::max(1.0, double(available) / wanted) : 1.0;
-  int top = kRulerHeight;
+  const int wanted = tracksHeight();
+  const double stretch = wanted > 0 ? std::max(1.0, double(tracksViewportHeight()) / wanted) : 1.0;
+  int top = kRulerHeight - verticalOffset();
   for (const auto& track : tracks_) {
     const int height = int(std::floor(track->preferredHeight() * stretch));
     rows.push_back({top, height});
@@ -134,6 +192,7 @@ QRect TimelineView::trackRect(std::size_t index) const {
 }
 
 TimelineTrack* TimelineView::trackAtY(int y) const {
+  if (y < kRulerHeight || y >= kRulerHeight + tracksViewportHeight()) return nullptr;
   const auto rows = layoutRows();
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (y >= rows[i].top && y < rows[i].top + rows[i].height) return tracks_[i].get();
@@ -171,8 +230,13 @@ void TimelineView::paintEvent(QPaintEvent*) {
   const int contentLeft = kHeaderWidth;
   const int contentRight = contentLeft + contentWidth();
   const double takeEndX = std::min<double>(widgetXOf(duration_), contentRight);
+  // Rows scrolled partly under the ruler or the scroll bar are cut at the tracks' viewport.
+  const QRect viewport(0, kRulerHeight, contentRight, tracksViewportHeight());
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const TimelineTrack& track = *tracks_[i];
+    if (rows[i].top + rows[i].height <= viewport.top() || rows[i].top >= viewport.bottom() + 1)
+      continue;
+    painter.setClipRect(viewport);
     const QRect header(0, rows[i].top, kHeaderWidth, rows[i].height);
     const QRect area(contentLeft, rows[i].top, int(takeEndX) - contentLeft, rows[i].height);
     painter.fillRect(header.adjusted(0, 0, 0, -1), timelineColors::kBackground);
@@ -186,33 +250,35 @@ void TimelineView::paintEvent(QPaintEvent*) {
                        track.unit());
     }
     track.paintScale(painter, header.adjusted(kHeaderWidth - 44, 0, 0, 0));
-    painter.setClipRect(area.adjusted(0, 0, 0, -1));
+    painter.setClipRect(area.adjusted(0, 0, 0, -1).intersected(viewport));
     if (area.width() > 0) track.paint(painter, area.adjusted(0, 0, 0, -1), scale_);
-    painter.setClipping(false);
+    painter.setClipRect(viewport);
     painter.setPen(timelineColors::kGrid);
     painter.drawLine(0, rows[i].top + rows[i].height - 1, contentRight,
                      rows[i].top + rows[i].height - 1);
   }
+  painter.setClipping(false);
   painter.setPen(timelineColors::kGrid);
   painter.drawLine(kHeaderWidth - 1, 0, kHeaderWidth - 1, height());
 
-  const int bottom = height() - scrollBar_->height();
+  const int bottom = kRulerHeight + tracksViewportHeight();
   painter.setClipRect(QRect(contentLeft, 0, contentWidth(), bottom));
   if (hasSelection()) {
     const double left = widgetXOf(selectionStart_);
     const double right = widgetXOf(selectionEnd_);
     painter.fillRect(QRectF(left, 0, right - left, bottom), timelineColors::kSelection);
   }
-  const double x = std::round(widgetXOf(playhead_)) + 0.5;
-  painter.setPen(QPen(timelineColors::kPlayhead, 1.0));
+  // A one-device-pixel line on a device pixel's centre, sharp at any devicePixelRatio.
+  const double ratio = devicePixelRatioF();
+  const double x = (std::round(widgetXOf(playhead_) * ratio) + 0.5) / ratio;
+  painter.setPen(QPen(timelineColors::kPlayhead, 0.0));
   painter.drawLine(QPointF(x, 0), QPointF(x, bottom));
   painter.setBrush(timelineColors::kPlayhead);
   painter.drawPolygon(QPolygonF({QPointF(x - 5, 0), QPointF(x + 5, 0), QPointF(x, 7)}));
 }
 
 void TimelineView::resizeEvent(QResizeEvent*) {
-  const int barHeight = scrollBar_->sizeHint().height();
-  scrollBar_->setGeometry(kHeaderWidth, height() - barHeight, contentWidth(), barHeight);
+  layoutScrollBars();
   if (fitted_)
     fitAll();
   else
@@ -274,17 +340,22 @@ void TimelineView::mouseDoubleClickEvent(QMouseEvent* event) {
 
 void TimelineView::wheelEvent(QWheelEvent* event) {
   const QPoint delta = event->angleDelta();
-  if (event->modifiers() & Qt::ControlModifier) {
+  const Qt::KeyboardModifiers modifiers = event->modifiers();
+  if (modifiers & Qt::ControlModifier) {
     const double notches = delta.y() / 120.0;
     const double anchor =
         std::clamp(event->position().x() - kHeaderWidth, 0.0, double(contentWidth()));
     setScale(
         scale_.zoomed(std::pow(kWheelZoomPerNotch, notches), anchor, duration_, contentWidth()));
-  } else {
+  } else if ((modifiers & Qt::ShiftModifier) || delta.x() != 0) {
+    // Some platforms turn Shift+wheel into a sideways wheel themselves.
     const int pixels = delta.x() != 0 ? delta.x() : delta.y();
     TimelineScale scrolled = scale_;
     scrolled.startSeconds -= pixels / scale_.pixelsPerSecond;
     setScale(scrolled);
+  } else {
+    const double lines = delta.y() / 120.0 * QApplication::wheelScrollLines();
+    setVerticalOffset(verticalOffset() - int(std::lround(lines * kVerticalStepPixels)));
   }
   event->accept();
 }

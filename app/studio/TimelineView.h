@@ -13,9 +13,12 @@ class QScrollBar;
 namespace twh::studio {
 
 /// The timeline: a time ruler, a header column naming each track with its unit and value
-/// scale, the tracks, the selected range and the playhead, with a horizontal scroll bar.
-/// Click seeks, dragging selects a range, Ctrl+wheel zooms about the cursor, the wheel
-/// scrolls; the view follows the playhead a page at a time while it plays.
+/// scale, the tracks, the selected range and the playhead, with a horizontal scroll bar for
+/// time and, when the tracks are taller than the view, a vertical one (the ruler stays put,
+/// headers scroll with their rows). Click seeks, dragging selects a range; the wheel
+/// scrolls the tracks vertically, Shift+wheel (or a sideways wheel) scrolls time, Ctrl+wheel
+/// zooms time about the cursor. The view follows the playhead a page at a time while it
+/// plays.
 class TimelineView : public QWidget {
   Q_OBJECT
 
@@ -36,13 +39,21 @@ public:
   void removeTracks(const std::function<bool(const TimelineTrack&)>& remove);
   std::size_t trackCount() const { return tracks_.size(); }
   const TimelineTrack& track(std::size_t index) const { return *tracks_.at(index); }
-  /// The widget rectangle of track `index`'s data area (right of the header).
+  /// The widget rectangle of track `index`'s data area (right of the header), where it is
+  /// now (above or below the visible part when scrolled out of view).
   QRect trackRect(std::size_t index) const;
+  /// How far the tracks are scrolled up, in pixels, and the most they can be (0 when they
+  /// all fit).
+  int verticalOffset() const;
+  int maxVerticalOffset() const;
+  void setVerticalOffset(int pixels);
+  /// Scrolls vertically just enough to show track `index` whole.
+  void ensureTrackVisible(std::size_t index);
 
   const TimelineScale& scale() const { return scale_; }
   /// Sets zoom and position (clamped to the take).
   void setScale(const TimelineScale& scale);
-  /// Width in pixels of the part that shows time.
+  /// Width in pixels of the part that shows time (less the vertical scroll bar when shown).
   int contentWidth() const;
   /// Widget x of time `seconds`, and the time under widget x.
   double widgetXOf(double seconds) const;
@@ -83,6 +94,12 @@ private:
     int height = 0;
   };
   std::vector<Row> layoutRows() const;
+  /// Pixels between the ruler and the horizontal scroll bar, and the rows' total height.
+  int tracksViewportHeight() const;
+  int tracksHeight() const;
+  /// Shows or hides the vertical bar for the tracks' height, sets its range and places both
+  /// bars; a change of visibility changes contentWidth(), so the time scale is re-applied.
+  void layoutScrollBars();
   /// The track whose row holds widget y, if any.
   TimelineTrack* trackAtY(int y) const;
   void paintRuler(QPainter& painter) const;
@@ -90,6 +107,7 @@ private:
 
   std::vector<std::unique_ptr<TimelineTrack>> tracks_;
   QScrollBar* scrollBar_;
+  QScrollBar* verticalBar_;
   TimelineScale scale_;
   double duration_ = 0.0;
   double playhead_ = 0.0;

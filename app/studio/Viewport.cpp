@@ -1,13 +1,18 @@
 #include "app/studio/Viewport.h"
 
+#include "app/studio/JointPicking.h"
 #include "core/motion/ForwardKinematics.h"
 #include "render/Layout.h"
 #include "render/PaneOverlay.h"
 
+#include <QFontMetrics>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QOpenGLPaintDevice>
 #include <QPainter>
 #include <QSurfaceFormat>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -29,6 +34,7 @@ Viewport::Viewport(QWidget* parent)
   setFormat(format);
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::ClickFocus);
+  setMouseTracking(true);
 }
 
 Viewport::~Viewport() {
@@ -46,13 +52,26 @@ void Viewport::setTake(std::shared_ptr<const LoadedTake> take) {
     if (mesh) {
       render::SceneCharacter character;
       character.mesh = mesh.value();
-      character.pose =
-          take_->motion.frameCount > 0 ? worldPose(take_->motion, 0) : std::vector<Transform>{};
       scene_.characters.push_back(std::move(character));
     } else {
       glError_ = QString::fromStdString(mesh.error().text());
     }
   }
+  placement_ = {};
+  if (!scene_.characters.empty() && take_->partner && take_->partner->frameCount > 0) {
+    if (auto partnerMesh = render::CharacterMesh::build(take_->partner->skeleton)) {
+      render::SceneCharacter partner;
+      partner.mesh = partnerMesh.value();
+      partner.colour = render::kBodyColours[1];
+      scene_.characters.push_back(std::move(partner));
+      // Face to face, each hides the other from the front: the side shows both.
+      if (preset_ == render::CameraPreset::Front) preset_ = render::CameraPreset::Side;
+      if (take_->motion.frameCount > 0)
+        placement_ = render::placePair(*scene_.characters[0].mesh, worldPose(take_->motion, 0),
+                                       *scene_.characters[1].mesh, worldPose(*take_->partner, 0));
+    }
+  }
+  poseCharacters(0);
   camera_ = render::presetCamera(preset_, scene_, aspect());
   update();
 }
@@ -61,11 +80,24 @@ void Viewport::setFrame(std::int64_t frame) {
   if (!take_ || scene_.characters.empty() || take_->motion.frameCount == 0) return;
   frame = std::clamp<std::int64_t>(frame, 0, std::int64_t(take_->motion.frameCount) - 1);
   if (frame == frame_) return;
-  frame_ = frame;
-  scene_.characters.front().pose = worldPose(take_->motion, std::size_t(frame));
+  poseCharacters(frame);
   if (preset_ == render::CameraPreset::Follow)
     camera_ = render::presetCamera(preset_, scene_, aspect());
   update();
+}
+
+void Viewport::poseCharacters(std::int64_t frame) {
+  frame_ = frame;
+  if (scene_.characters.empty() || take_->motion.frameCount == 0) return;
+  const Motion* motions[] = {&take_->motion, take_->partner ? &*take_->partner : nullptr};
+  const Transform* placements[] = {&placement_.first, &placement_.second};
+  for (std::size_t c = 0; c < std::min<std::size_t>(scene_.characters.size(), 2); ++c) {
+    const Motion& motion = *motions[c];
+    const auto f = std::clamp<std::int64_t>(frame, 0, std::int64_t(motion.frameCount) - 1);
+    std::vector<Transform> pose = worldPose(motion, std::size_t(f));
+    render::applyPlacement(*placements[c], pose);
+    scene_.characters[c].pose = std::move(pose);
+  }
 }
 
 void Viewport::setGhosts(std::vector<ModelMotion> ghosts) {
@@ -76,6 +108,12 @@ void Viewport::setGhosts(std::vector<ModelMotion> ghosts) {
 void Viewport::setComparePanes(std::vector<ModelMotion> panes) {
   if (panes.size() > 4) panes.resize(4);
   compare_ = std::move(panes);
+  update();
+}
+
+void Viewport::setAnnotationLabels(QStringList lines) {
+  if (lines == annotationLabels_) return;
+  annotationLabels_ = std::move(lines);
   update();
 }
 
@@ -97,6 +135,10 @@ float Viewport::aspect() const {
 void Viewport::initializeGL() {
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGL,
           Qt::UniqueConnection);
+  QOpenGLFunctions* gl = context()->functions();
+  glDescription_ = QStringLiteral("%1, %2").arg(
+      QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER))),
+      QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_VERSION))));
   const auto ready = renderer_->initialize();
   glError_ = ready ? QString() : QString::fromStdString(ready.error().text());
 }
@@ -114,10 +156,7 @@ void Viewport::paintGL() {
   const int h = int(std::lround(height() * ratio));
   const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
   const std::vector<render::Pane> pixels = render::layoutPanes(layout, w, h);
-  std::vector<render::Scene> scenes;
-  if (compare_.empty()) scenes.push_back(withGhosts(scene_, ghosts_, frame_));
-  for (const ModelMotion& pane : compare_)
-    scenes.push_back(paneScene(scene_, pane, frame_));
+  const std::vector<render::Scene> scenes = paneScenes();
   if (renderer_->initialized())
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       const render::Pane& p = pixels[i];
@@ -125,7 +164,12 @@ void Viewport::paintGL() {
                       render::Viewport{p.x, h - p.y - p.height, p.width, p.height});
     }
 
-  QPainter painter(this);
+  // A paint device of its own rather than the widget: QWidget::grab() redirects a painter
+  // opened on the widget into its pixmap, under the framebuffer image, so the labels would
+  // be missing from window grabs (--screenshot). This one draws into the GL frame itself.
+  QOpenGLPaintDevice device(QSize(w, h));
+  device.setDevicePixelRatio(ratio);
+  QPainter painter(&device);
   if (!glError_.isEmpty() || !renderer_->initialized()) {
     painter.fillRect(rect(), QColor(0x2b, 0x2e, 0x33));
     painter.setPen(QColor(0xff, 0x90, 0x90));
@@ -140,6 +184,63 @@ void Viewport::paintGL() {
     views.push_back({camera_, pane.label});
   for (std::size_t i = 0; i < views.size(); ++i)
     render::paintPaneOverlay(painter, scenes[i], {panes[i]}, std::span(&views[i], 1));
+  paintAnnotationLabels(painter);
+}
+
+void Viewport::paintAnnotationLabels(QPainter& painter) const {
+  if (annotationLabels_.isEmpty()) return;
+  QFont font = painter.font();
+  font.setPixelSize(std::clamp(height() / 40, 12, 20));
+  painter.setFont(font);
+  const QFontMetrics metrics(font);
+  const int pad = metrics.height() / 3;
+  int textWidth = 0;
+  for (const QString& line : annotationLabels_)
+    textWidth = std::max(textWidth, metrics.horizontalAdvance(line));
+  const int boxWidth = textWidth + 2 * pad;
+  const int boxHeight = int(annotationLabels_.size()) * metrics.height() + 2 * pad;
+  const QRect box(width() - boxWidth - pad, pad, boxWidth, boxHeight);
+  painter.fillRect(box, QColor(30, 32, 36, 190));
+  painter.setPen(QColor(255, 236, 170));
+  for (int i = 0; i < annotationLabels_.size(); ++i)
+    painter.drawText(
+        QRect(box.x() + pad, box.y() + pad + i * metrics.height(), textWidth, metrics.height()),
+        Qt::AlignLeft | Qt::AlignVCenter, annotationLabels_[i]);
+}
+
+std::vector<render::Scene> Viewport::paneScenes() const {
+  std::vector<render::Scene> scenes;
+  if (compare_.empty()) scenes.push_back(withGhosts(scene_, ghosts_, frame_));
+  for (const ModelMotion& pane : compare_)
+    scenes.push_back(paneScene(scene_, pane, frame_));
+  return scenes;
+}
+
+void Viewport::hoverAt(QPoint at) {
+  QString name;
+  const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
+  const std::vector<render::Pane> panes = render::layoutPanes(layout, width(), height());
+  const std::vector<render::Scene> scenes = paneScenes();
+  for (std::size_t i = 0; take_ && i < std::min(panes.size(), scenes.size()); ++i) {
+    const render::Pane& p = panes[i];
+    if (!QRect(p.x, p.y, p.width, p.height).contains(at) || scenes[i].characters.empty()) continue;
+    const auto joint = pickJoint(scenes[i].characters.front().pose, camera_, p.width, p.height,
+                                 glm::vec2(float(at.x() - p.x) + 0.5f, float(at.y() - p.y) + 0.5f));
+    if (joint) name = QString::fromStdString(take_->motion.skeleton.names.at(*joint));
+  }
+  if (name.isEmpty())
+    QToolTip::hideText();
+  else
+    QToolTip::showText(mapToGlobal(at), name, this);
+  if (name == hoveredJoint_) return;
+  hoveredJoint_ = name;
+  emit hoveredJointChanged(name);
+}
+
+void Viewport::leaveEvent(QEvent*) {
+  if (hoveredJoint_.isEmpty()) return;
+  hoveredJoint_.clear();
+  emit hoveredJointChanged({});
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
@@ -156,6 +257,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
     const float perPixel = 1.0f / float(std::max(height(), 1));
     camera_.pan(-delta.x() * perPixel, delta.y() * perPixel);
   } else {
+    hoverAt(now);
     return;
   }
   update();

@@ -3,11 +3,13 @@
 #include "app/studio/LoadedTake.h"
 #include "app/studio/ModelOverlay.h"
 #include "render/CameraPresets.h"
+#include "render/DyadPlacement.h"
 #include "render/Scene.h"
 #include "render/SceneRenderer.h"
 
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QStringList>
 #include <cstdint>
 #include <memory>
 
@@ -15,8 +17,10 @@ namespace twh::studio {
 
 /// The 3D view: the take's character at the current frame, drawn by the render library's
 /// SceneRenderer. Left drag orbits, right or middle drag pans, the wheel zooms; presets
-/// frame the character (front, side, top, hands, follow). GL objects are released when the
-/// widget's context goes away (a dock re-parented gets a new context) and made again on
+/// frame the character (front, side, top, hands, follow). Hovering names the joint under the
+/// cursor (within a few pixels) in a tooltip. Drawing follows the screen's device pixel
+/// ratio; labels are painted into the GL frame, so window grabs show them. GL objects are released
+/// when the widget's context goes away (a dock re-parented gets a new context) and made again on
 /// the next initializeGL. A failure to set up GL is shown in the view, never thrown.
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
@@ -25,7 +29,9 @@ public:
   explicit Viewport(QWidget* parent = nullptr);
   ~Viewport() override;
 
-  /// Shows a take (null clears the view) and frames it with the current preset.
+  /// Shows a take (null clears the view) and frames it with the current preset. A dyadic
+  /// take's partner is the second character, placed by render::placePair at frame 0; such a
+  /// take opens in the side view rather than the front one, where one person hides the other.
   void setTake(std::shared_ptr<const LoadedTake> take);
   const render::Camera& camera() const { return camera_; }
   render::CameraPreset preset() const { return preset_; }
@@ -36,8 +42,20 @@ public:
   /// through the same camera at the same frame; empty goes back to the single view.
   void setComparePanes(std::vector<ModelMotion> panes);
   const std::vector<ModelMotion>& comparePanes() const { return compare_; }
+  /// Lines shown in the view's top right corner (the annotation labels under the
+  /// playhead, one per tier); empty shows none.
+  void setAnnotationLabels(QStringList lines);
+  const QStringList& annotationLabels() const { return annotationLabels_; }
+  /// The joint under the mouse (empty: none), as last hovered.
+  QString hoveredJoint() const { return hoveredJoint_; }
+  /// "renderer, version" of the view's OpenGL context, empty before it is made.
+  QString glDescription() const { return glDescription_; }
   /// The GL set-up error, empty when drawing works.
   QString glError() const { return glError_; }
+
+signals:
+  /// The mouse moved onto another joint (empty: off every joint).
+  void hoveredJointChanged(const QString& name);
 
 public slots:
   void setFrame(std::int64_t frame);
@@ -50,10 +68,19 @@ protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
 private:
   void releaseGL();
   float aspect() const;
+  /// The scenes of the panes at the current frame, one per pane.
+  std::vector<render::Scene> paneScenes() const;
+  /// Names the joint nearest widget point `at`, with a tooltip.
+  void hoverAt(QPoint at);
+  /// Poses the take's character and its partner's at `frame` (each clamped to its motion).
+  void poseCharacters(std::int64_t frame);
+  /// The annotation labels in a box at the top right.
+  void paintAnnotationLabels(QPainter& painter) const;
 
   std::shared_ptr<const LoadedTake> take_;
   std::unique_ptr<render::SceneRenderer> renderer_;
@@ -61,10 +88,14 @@ private:
   render::Camera camera_;
   render::CameraPreset preset_ = render::CameraPreset::Front;
   std::int64_t frame_ = 0;
+  render::DyadPlacement placement_;
   std::vector<ModelMotion> ghosts_;
   std::vector<ModelMotion> compare_;
+  QStringList annotationLabels_;
+  QString hoveredJoint_;
   QPoint lastMouse_;
   QString glError_;
+  QString glDescription_;
 };
 
 } // namespace twh::studio

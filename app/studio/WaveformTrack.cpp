@@ -1,6 +1,7 @@
 #include "app/studio/WaveformTrack.h"
 
 #include <QPainter>
+#include <QPen>
 #include <QPolygonF>
 #include <cmath>
 
@@ -39,14 +40,19 @@ void WaveformTrack::paint(QPainter& painter, const QRect& area, const TimelineSc
     painter.setRenderHint(QPainter::Antialiasing, false);
     return;
   }
-  for (int x = 0; x < area.width(); ++x) {
-    const auto first = std::int64_t(std::floor(scale.timeAt(x) * sampleRate_));
-    const auto end = std::int64_t(std::floor(scale.timeAt(x + 1) * sampleRate_));
+  // One column per device pixel, so a High-DPI screen shows the finer detail it can.
+  const double ratio = painter.device() ? painter.device()->devicePixelRatioF() : 1.0;
+  painter.setPen(QPen(timelineColors::kWaveform, 0.0));
+  const int columns = int(std::lround(area.width() * ratio));
+  for (int c = 0; c < columns; ++c) {
+    const auto first = std::int64_t(std::floor(scale.timeAt(c / ratio) * sampleRate_));
+    const auto end = std::int64_t(std::floor(scale.timeAt((c + 1) / ratio) * sampleRate_));
     const SampleRange range = pyramid_.range(first, std::max(end, first + 1));
     if (range.empty) continue;
     const double top = middle - range.max * halfHeight;
     const double bottom = middle - range.min * halfHeight;
-    painter.drawLine(QPointF(area.left() + x + 0.5, top), QPointF(area.left() + x + 0.5, bottom));
+    const double x = area.left() + (c + 0.5) / ratio;
+    painter.drawLine(QPointF(x, top), QPointF(x, bottom));
   }
 }
 

@@ -5,10 +5,10 @@
 
 namespace twh::studio {
 
-/// The audio waveform: per pixel column the min and max of the samples it covers, from a
-/// WaveformPyramid (so any zoom costs the same), and a line through the samples when
-/// zoomed in past one sample a pixel. Amplitude axis in full scale (-1 to 1). The pyramid
-/// and its samples must outlive the track.
+/// The audio waveform: per device pixel column (High-DPI screens get their finer columns) the min
+/// and max of the samples it covers, from a WaveformPyramid (so any zoom costs the same), and a
+/// line through the samples when zoomed in past one sample a pixel. Amplitude axis in full scale
+/// (-1 to 1). The pyramid and its samples must outlive the track.
 class WaveformTrack final : public TimelineTrack {
 public:
   WaveformTrack(const WaveformPyramid& pyramid, std::span<const float> samples, int sampleRate);

@@ -1,6 +1,7 @@
 # tests for app/studio. The window tests need a display: each runs under its own Xvfb.
 twh_add_test(test_studio_logic
   SOURCES test_waveform_pyramid.cpp test_timeline_scale.cpp test_transport.cpp
+    test_timeline_view.cpp
   LIBS twh_studio)
 twh_add_test(test_main_window XVFB SOURCES test_main_window.cpp LIBS twh_studio Qt6::Test)
 twh_add_test(test_models_panel XVFB SOURCES test_models_panel.cpp LIBS twh_studio Qt6::Test)
@@ -15,3 +16,8 @@ target_compile_definitions(test_annotation_session PRIVATE
   TWH_AUTOSAVE_CHILD="$<TARGET_FILE:annotation_autosave_child>")
 twh_add_test(test_annotation_window XVFB SOURCES test_annotation_window.cpp
   LIBS twh_studio Qt6::Test)
+# Labels, hover and File > Export Clip under Xvfb; exported files are checked with ffprobe.
+twh_add_test(test_viewport_overlay XVFB SOURCES test_viewport_overlay.cpp
+  LIBS twh_studio Qt6::Test)
+twh_add_test(test_export_clip XVFB SOURCES test_export_clip.cpp
+  LIBS twh_studio Qt6::Test nlohmann_json::nlohmann_json)

@@ -16,8 +16,8 @@
 
 using namespace twh::studio;
 using twh::Interval;
-using twh::studio::test::processUntil;
 using twh::studio::test::environmentIn;
+using twh::studio::test::processUntil;
 using twh::studio::test::TempDir;
 
 namespace {

@@ -1,14 +1,19 @@
 #include "StudioTestApp.h"
+#include "app/studio/AboutText.h"
 #include "app/studio/InspectorPanel.h"
 #include "app/studio/MainWindow.h"
 #include "app/studio/PlaybackStatus.h"
+#include "app/studio/ShortcutsDialog.h"
 #include "app/studio/TakeBrowser.h"
 #include "app/studio/TimelineView.h"
 #include "app/studio/Viewport.h"
 #include "core/takes/DemoTakeGenerator.h"
 
+#include <QAction>
 #include <QDockWidget>
 #include <QFile>
+#include <QRegularExpression>
+#include <QTableWidget>
 #include <QTest>
 #include <QTimer>
 #include <QTreeWidget>
@@ -16,12 +21,11 @@
 #include <fstream>
 
 using namespace twh::studio;
-using twh::studio::test::processUntil;
 using twh::studio::test::environmentIn;
+using twh::studio::test::processUntil;
 using twh::studio::test::TempDir;
 
 namespace {
-
 
 bool waitForTake(MainWindow& window) {
   return processUntil([&] { return window.take() && !window.jobs().isRunning(); });
@@ -259,4 +263,51 @@ TEST_CASE("a long take loads while the event loop keeps running", "[.long]") {
               static_cast<long long>(loadMs), static_cast<long long>(longestStall),
               100.0 * double(longestStall) / double(loadMs));
   CHECK(longestStall * 10 < loadMs);
+}
+
+TEST_CASE("the shortcuts help lists every action's keys and About names the versions", "[window]") {
+  test::studioApp();
+  TempDir dir("help");
+  MainWindow window(environmentIn(dir));
+  window.show();
+  const QList<QAction*> actions = windowActions(window);
+  const std::vector<ShortcutRow> rows = actionShortcutRows(actions);
+  auto listed = [](const std::vector<ShortcutRow>& in, const QString& keys, const QString& text) {
+    return std::any_of(in.begin(), in.end(), [&](const ShortcutRow& row) {
+      return row.keys == keys && row.action == text;
+    });
+  };
+  CHECK(listed(rows, "Space", "Play"));
+  CHECK(listed(rows, "Ctrl+E", "Export Clip..."));
+  CHECK(listed(rows, "Ctrl+Z", "Undo"));
+  CHECK(listed(rows, "1", "front"));
+  CHECK(listed(rows, "Return", "Commit Interval"));
+  CHECK(listed(rows, "Enter", "Commit Interval"));
+  std::size_t shortcuts = 0;
+  for (const QAction* action : actions)
+    for (const QKeySequence& keys : action->shortcuts())
+      shortcuts += !keys.isEmpty();
+  CHECK(rows.size() == shortcuts);
+  // An action added later is listed without touching the help.
+  auto* extra = new QAction(QStringLiteral("Later Action"), &window);
+  extra->setShortcut(QKeySequence(QStringLiteral("Ctrl+Alt+T")));
+  window.addAction(extra);
+  CHECK(listed(actionShortcutRows(windowActions(window)), "Ctrl+Alt+T", "Later Action"));
+
+  QAction* help = nullptr;
+  for (QAction* action : actions)
+    if (action->text() == "&Keyboard Shortcuts") help = action;
+  REQUIRE(help != nullptr);
+  help->trigger();
+  auto* dialog = window.findChild<ShortcutsDialog*>();
+  REQUIRE(dialog != nullptr);
+  CHECK(std::size_t(dialog->table().rowCount()) == shortcuts + 1 + mouseBindingRows().size());
+
+  REQUIRE(processUntil([&] { return !window.viewport().glDescription().isEmpty(); }));
+  const QString about = aboutText(window.viewport().glDescription());
+  CHECK(about.contains(QStringLiteral("Qt</td><td>%1").arg(qVersion())));
+  CHECK(about.contains(QRegularExpression("libtorch</td><td>\\d+\\.\\d+")));
+  CHECK(about.contains(QRegularExpression("FFmpeg</td><td>\\d+\\.\\d+")));
+  CHECK(about.contains(QRegularExpression("Assimp</td><td>\\d+\\.\\d+")));
+  CHECK(about.contains(window.viewport().glDescription().toHtmlEscaped()));
 }

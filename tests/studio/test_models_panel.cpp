@@ -14,12 +14,11 @@
 #include <fstream>
 
 using namespace twh::studio;
-using twh::studio::test::processUntil;
 using twh::studio::test::environmentIn;
+using twh::studio::test::processUntil;
 using twh::studio::test::TempDir;
 
 namespace {
-
 
 void openDemo(MainWindow& window) {
   window.show();
