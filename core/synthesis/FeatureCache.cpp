@@ -147,9 +147,13 @@ Result<TakeFrames> FeatureCache::load(const std::filesystem::path& bvh,
   std::filesystem::create_directories(folder_, error);
   if (error)
     return Error{folder_.string(), 0, "cannot create the feature cache folder: " + error.message()};
+  // Older entries of this take go; temporaries do not: another process (a rank of the same
+  // training job) may be writing this very entry beside us.
   for (const auto& old : std::filesystem::directory_iterator(folder_, error)) {
-    const std::string name = old.path().filename().string();
-    if (name.starts_with(prefix) && old.path() != entry) std::filesystem::remove(old.path(), error);
+    const std::filesystem::path& path = old.path();
+    if (path.filename().string().starts_with(prefix) && path.extension() == ".twhf" &&
+        path != entry)
+      std::filesystem::remove(path, error);
   }
   auto file = AtomicFile::create(entry);
   if (!file) return file.error();

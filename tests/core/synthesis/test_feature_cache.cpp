@@ -50,14 +50,21 @@ TEST_CASE("the feature cache stores, reuses and invalidates take frames") {
   CHECK(second->inputs == first->inputs);
   CHECK(second->fingerQuats == first->fingerQuats);
 
-  // A changed take file gets a new entry, and the old one is removed.
+  // A changed take file gets a new entry, and the old one is removed; a temporary of another
+  // process writing the entry at the same time (a rank of the same training job) stays.
   const auto before = *cache.entryPath(take->bvh, take->wav);
   fs::last_write_time(take->bvh, fs::last_write_time(take->bvh) + std::chrono::seconds(5));
   const auto after = *cache.entryPath(take->bvh, take->wav);
   CHECK(before != after);
+  fs::path othersTemporary = after;
+  othersTemporary += ".tmp-1-42";
+  std::ofstream(othersTemporary) << "being written";
   auto third = cache.load(take->bvh, take->wav, &fromCache);
   REQUIRE(third.ok());
   CHECK_FALSE(fromCache);
+  CHECK_FALSE(fs::exists(before));
+  CHECK(fs::exists(othersTemporary));
+  fs::remove(othersTemporary);
   CHECK(fileCount(cache.folder()) == 1);
   CHECK(fs::exists(after));
 
