@@ -82,7 +82,7 @@ int runBenchSynth(const std::vector<std::string>& args) {
        {"preset", "P", "paper (default) or small"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
        {"train-steps", "N", "timed training steps per model, 0 to 100 (default 2)"},
-       {"exact", "", "the VRNN samples frame after frame (see twh synth --help)"}});
+       {"exact", "", "LSTM and VRNN run frame after frame (see twh synth --help)"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   std::string error;

@@ -16,16 +16,17 @@ int runSynth(const std::vector<std::string>& args) {
       "N] [--exact]",
       "Replaces the finger rotations of a take by the model's synthesis (from the upper body\n"
       "and, with --wav, the voice) and writes the result; every other channel is copied\n"
-      "exactly. The VRNN samples with --seed (same seed, same fingers), as overlapping\n"
-      "segments of the take run side by side (each with a warm-up of one training window),\n"
-      "or with --exact frame after frame over the whole take (several times slower).",
+      "exactly. The VRNN samples with --seed (same seed, same fingers). The LSTM and the\n"
+      "VRNN run over overlapping segments of the take side by side (each with a warm-up of\n"
+      "one training window), or with --exact frame after frame over the whole take (several\n"
+      "times slower).",
       {{"model", "FILE", "trained model (.twhm)"},
        {"bvh", "FILE", "the take's motion"},
        {"wav", "FILE", "the take's audio (without it the voice inputs are silent)"},
        {"out", "FILE", "BVH to write"},
        {"seed", "N", "VRNN sampling seed (default 1)"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
-       {"exact", "", "VRNN: sample frame after frame over the whole take"}});
+       {"exact", "", "LSTM and VRNN: run frame after frame over the whole take"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   for (const char* required : {"model", "bvh", "out"})

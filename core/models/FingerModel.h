@@ -82,13 +82,14 @@ public:
   std::size_t parameterCount();
 
   /// Outputs for a whole take: `frames` rows of inputDim in, frames rows of outputDim
-  /// out, in one pass (TCN over the whole take, LSTM in one call, VRNN sampling its latent
-  /// from the prior with a generator seeded by `seed`: same seed, same outputs).
+  /// out, in one pass (TCN over the whole take; LSTM and VRNN over overlapping segments, see
+  /// setExactRecurrence; the VRNN samples its latent from the prior with a generator seeded
+  /// by `seed`: same seed, same outputs).
   virtual std::vector<float> synthesize(std::span<const float> inputs, std::size_t frames,
                                         std::uint64_t seed) = 0;
-  /// With true, a model whose recurrence feeds on its own samples (the VRNN) runs frame after
-  /// frame over the whole take (exact and slow) instead of as overlapping segments in one
-  /// batch (the default, VrnnModel.cpp); the other models ignore it.
+  /// With true, a recurrent model (LSTM, VRNN) runs frame after frame over the whole take
+  /// (exact and slow) instead of as overlapping segments in one batch (the default,
+  /// Segments in TorchModel.h); the TCN ignores it.
   void setExactRecurrence(bool exact) { exactRecurrence_ = exact; }
 
   /// One Adam step (learning rate 1e-3) on a batch; returns the losses before the step.

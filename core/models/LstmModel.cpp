@@ -16,11 +16,15 @@ struct LstmNetImpl : torch::nn::Module {
         out(register_module("out", torch::nn::Linear(hidden, outputs))) {}
 
   /// x: batch x frames x inputs -> batch x frames x outputs, from a zero state.
-  torch::Tensor forward(torch::Tensor x) {
-    x = torch::relu(encoder2(torch::relu(encoder1(x))));
-    x = std::get<0>(lstm(x));
-    return out(torch::relu(decoder(x)));
+  torch::Tensor forward(const torch::Tensor& x) { return decode(recur(encode(x))); }
+
+  /// The per-frame stages around the recurrence: synthesis runs them on the take's frames
+  /// once, and only the recurrence on overlapping segments.
+  torch::Tensor encode(const torch::Tensor& x) {
+    return torch::relu(encoder2(torch::relu(encoder1(x))));
   }
+  torch::Tensor recur(const torch::Tensor& encoded) { return std::get<0>(lstm(encoded)); }
+  torch::Tensor decode(const torch::Tensor& h) { return out(torch::relu(decoder(h))); }
 
   torch::nn::Linear encoder1, encoder2;
   torch::nn::LSTM lstm;
@@ -41,7 +45,11 @@ public:
                                 std::uint64_t) override {
     c10::InferenceMode guard;
     net_->eval();
-    return toVector(net_->forward(takeTensor(inputs, frames)));
+    const torch::Tensor encoded = net_->encode(takeTensor(inputs, frames));
+    if (exactRecurrence()) return toVector(net_->decode(net_->recur(encoded)));
+    const Segments segments = segmentsOf(std::int64_t(frames), spec().trainSteps);
+    const torch::Tensor h = segments.join(net_->recur(segments.split(encoded)), std::int64_t(frames));
+    return toVector(net_->decode(h));
   }
 
 protected:

@@ -7,6 +7,38 @@
 
 namespace twh {
 
+torch::Tensor Segments::split(const torch::Tensor& take) const {
+  const std::int64_t padded = count * length + warmUp;
+  const torch::Tensor whole =
+      torch::constant_pad_nd(take, {0, 0, 0, padded - take.size(1)}).squeeze(0);
+  return whole.unfold(0, warmUp + length, length).transpose(1, 2).contiguous();
+}
+
+torch::Tensor Segments::join(const torch::Tensor& outputs, std::int64_t frames) const {
+  const torch::Tensor kept =
+      torch::cat({outputs[0].narrow(0, 0, warmUp),
+                  outputs.narrow(1, warmUp, length).reshape({count * length, outputs.size(2)})});
+  return kept.narrow(0, 0, frames);
+}
+
+namespace {
+/// Rows of a segment batch: matrix products with this many rows run near the machine's
+/// multiply rate, so more segments would only add warm-up frames.
+constexpr std::int64_t kSegmentRows = 32;
+/// Fewest segments worth a batch: a matrix product packs every weight on every step, which
+/// costs about three matrix-vector passes, so fewer rows save too few steps.
+constexpr std::int64_t kMinSegments = 8;
+} // namespace
+
+Segments segmentsOf(std::int64_t frames, std::int64_t trainSteps) {
+  Segments s;
+  s.warmUp = trainSteps;
+  s.length = std::max(trainSteps, (frames - trainSteps + kSegmentRows - 1) / kSegmentRows);
+  s.count = (frames - s.warmUp + s.length - 1) / s.length;
+  if (s.count < kMinSegments) return {0, std::max<std::int64_t>(frames, 1), 1};
+  return s;
+}
+
 std::vector<ParameterView> TorchFingerModel::parameters() {
   std::vector<ParameterView> out;
   for (auto& item : module().named_parameters(true)) {

@@ -10,6 +10,28 @@
 
 namespace twh {
 
+/// A take cut into `count` overlapping segments of warmUp + length frames that a recurrent
+/// model (LSTM, VRNN) runs side by side as one batch: matrix-matrix products where one frame
+/// after another over the whole take is matrix-vector work on every weight. Segment k starts
+/// from a zero state at frame k * length; the first keeps all its outputs, every other one
+/// discards its first warmUp (its warm-up, covered by the segment before) and keeps the next
+/// `length`. Both models are trained on windows of trainSteps frames from a zero state, so
+/// with warmUp = trainSteps every kept output has at least the context of a training window.
+/// One segment is the sequential recurrence itself.
+struct Segments {
+  std::int64_t warmUp = 0, length = 0, count = 1;
+
+  /// 1 x frames x d -> count x (warmUp + length) x d, zero past the end of the take.
+  torch::Tensor split(const torch::Tensor& take) const;
+  /// The kept outputs of split() segments, `frames` x d in take order.
+  torch::Tensor join(const torch::Tensor& outputs, std::int64_t frames) const;
+};
+
+/// The segments of a take of `frames` frames for a model trained on windows of trainSteps:
+/// about 32 of them (more on long takes), each at least trainSteps long; a take too short
+/// for 8 is one segment.
+Segments segmentsOf(std::int64_t frames, std::int64_t trainSteps);
+
 /// A FingerModel backed by a torch::nn::Module. Subclasses build the module in their
 /// constructor (after seeding torch) and define the loss of a batch.
 class TorchFingerModel : public FingerModel {

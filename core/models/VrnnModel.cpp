@@ -159,53 +159,6 @@ struct VrnnNetImpl : torch::nn::Module {
 };
 TORCH_MODULE(VrnnNet);
 
-/// A take cut into `count` overlapping segments of warmUp + length frames that the recurrence
-/// runs side by side as one batch: matrix-matrix products where one frame after another over
-/// the whole take is matrix-vector work on every weight. Segment k starts from a zero state at
-/// frame k * length; the first keeps all its outputs, every other one discards its first
-/// warmUp (its warm-up, covered by the segment before) and keeps the next `length`. Each
-/// frame keeps the noise it has in the sequential order. The VRNN is trained on windows of
-/// trainSteps frames from a zero state, so with warmUp = trainSteps every kept output has at
-/// least the context of a training window. One segment is the sequential recurrence itself.
-struct Segments {
-  std::int64_t warmUp = 0, length = 0, count = 1;
-
-  /// 1 x frames x d -> count x (warmUp + length) x d, zero past the end of the take.
-  torch::Tensor split(const torch::Tensor& take) const {
-    const std::int64_t padded = count * length + warmUp;
-    const torch::Tensor whole =
-        torch::constant_pad_nd(take, {0, 0, 0, padded - take.size(1)}).squeeze(0);
-    return whole.unfold(0, warmUp + length, length).transpose(1, 2).contiguous();
-  }
-
-  /// The kept outputs of split() segments, `frames` x d in take order.
-  torch::Tensor join(const torch::Tensor& outputs, std::int64_t frames) const {
-    const torch::Tensor kept =
-        torch::cat({outputs[0].narrow(0, 0, warmUp),
-                    outputs.narrow(1, warmUp, length).reshape({count * length, outputs.size(2)})});
-    return kept.narrow(0, 0, frames);
-  }
-};
-
-/// Rows of a segment batch: matrix products with this many rows run near the machine's
-/// multiply rate, so more segments would only add warm-up frames.
-constexpr std::int64_t kSegmentRows = 32;
-/// Fewest segments worth a batch: a matrix product packs every weight on every step, which
-/// costs about three matrix-vector passes, so fewer rows save too few steps.
-constexpr std::int64_t kMinSegments = 8;
-
-/// The segments of a take of `frames` frames for a model trained on windows of trainSteps:
-/// about kSegmentRows of them (more on long takes), each at least trainSteps long; a take
-/// too short for kMinSegments is one segment.
-Segments segmentsOf(std::int64_t frames, std::int64_t trainSteps) {
-  Segments s;
-  s.warmUp = trainSteps;
-  s.length = std::max(trainSteps, (frames - trainSteps + kSegmentRows - 1) / kSegmentRows);
-  s.count = (frames - s.warmUp + s.length - 1) / s.length;
-  if (s.count < kMinSegments) return {0, std::max<std::int64_t>(frames, 1), 1};
-  return s;
-}
-
 class VrnnModel final : public TorchFingerModel {
 public:
   VrnnModel(const ModelSpec& spec, std::uint64_t seed)
@@ -221,6 +174,7 @@ public:
     const torch::Tensor eps = torch::randn({1, std::int64_t(frames), net_->latent}, generator);
     const torch::Tensor x = takeTensor(inputs, frames);
     if (exactRecurrence()) return toVector(net_->run(x, torch::Tensor(), eps).outputs);
+    // Each frame keeps in its segment the noise it has in the sequential order.
     const Segments segments = segmentsOf(std::int64_t(frames), spec().trainSteps);
     const torch::Tensor outputs =
         net_->run(segments.split(x), torch::Tensor(), segments.split(eps)).outputs;

@@ -94,28 +94,32 @@ TEST_CASE("twh synth refuses a file that is not a model") {
   CHECK(runTwh("train --data " + folder().string()).status == 2);
 }
 
-TEST_CASE("twh synth samples the demo VRNN in segments as closely as --exact does") {
-  // 40 s: 400 frames at 10 fps, 12 segments in the VRNN's batch sampling.
+TEST_CASE("twh synth runs the demo LSTM and VRNN in segments as closely as --exact does") {
+  // 60 s: 600 frames at 10 fps, 18 segments of the VRNN and 9 of the LSTM in one batch.
   const fs::path takes = folder() / "long";
-  REQUIRE(runTwh("demo " + takes.string() + " --seconds 40 --seed 5").status == 0);
-  const fs::path model = fs::path(TWH_RESOURCE_DIR) / "models" / "vrnn-small.twhm";
-  const std::string common = "synth --model " + model.string() + " --bvh " +
-                             (takes / "take1_hasFingers_deep101_scale_local.bvh").string() +
-                             " --wav " + (takes / "take1_deep101.wav").string() + " --seed 3";
-  const TwhRun segmented = runTwh(common + " --out " + (takes / "segmented.bvh").string());
-  const TwhRun exact = runTwh(common + " --exact --out " + (takes / "exact.bvh").string());
-  INFO(segmented.err << exact.err);
-  REQUIRE(segmented.status == 0);
-  REQUIRE(exact.status == 0);
-  auto a = twh::readBvh(takes / "segmented.bvh");
-  auto b = twh::readBvh(takes / "exact.bvh");
-  REQUIRE(a.ok());
-  REQUIRE(b.ok());
-  REQUIRE(a->motion.values.size() == b->motion.values.size());
-  double largest = 0.0;
-  for (std::size_t i = 0; i < a->motion.values.size(); ++i)
-    largest = std::max(largest, std::abs(double(a->motion.values[i] - b->motion.values[i])));
-  CHECK(largest < 0.05); // degrees
+  REQUIRE(runTwh("demo " + takes.string() + " --seconds 60 --seed 5").status == 0);
+  for (const char* name : {"lstm-small", "vrnn-small"}) {
+    INFO(name);
+    const fs::path model = fs::path(TWH_RESOURCE_DIR) / "models" / (std::string(name) + ".twhm");
+    const std::string common = "synth --model " + model.string() + " --bvh " +
+                               (takes / "take1_hasFingers_deep101_scale_local.bvh").string() +
+                               " --wav " + (takes / "take1_deep101.wav").string() + " --seed 3";
+    const TwhRun segmented = runTwh(common + " --out " + (takes / "segmented.bvh").string());
+    const TwhRun exact = runTwh(common + " --exact --out " + (takes / "exact.bvh").string());
+    INFO(segmented.err << exact.err);
+    REQUIRE(segmented.status == 0);
+    REQUIRE(exact.status == 0);
+    auto a = twh::readBvh(takes / "segmented.bvh");
+    auto b = twh::readBvh(takes / "exact.bvh");
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    REQUIRE(a->motion.values.size() == b->motion.values.size());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < a->motion.values.size(); ++i)
+      largest = std::max(largest, std::abs(double(a->motion.values[i] - b->motion.values[i])));
+    CHECK(largest > 0.0); // the segments really ran: their warm-ups start from zero states
+    CHECK(largest < 0.05); // degrees
+  }
 }
 
 TEST_CASE("twh bench synth measures every model on a demo take") {
