@@ -31,6 +31,7 @@ add_library(twh_render STATIC
   DyadPlacement.cpp
   FxaaPass.cpp
   HeadlessDisplay.cpp
+  HeapRetention.cpp
   ImportedCharacter.cpp
   Layout.cpp
   OffscreenRenderer.cpp

@@ -1,5 +1,7 @@
 #include "app/cli/GuiSession.h"
 
+#include "render/HeapRetention.h"
+
 #include <iostream>
 
 namespace twh::cli {
@@ -12,6 +14,7 @@ std::unique_ptr<GuiSession> startGuiSession() {
   }
   auto session = std::make_unique<GuiSession>();
   session->display = std::move(display.value());
+  render::retainHeapBetweenFrames();
   static int argc = 1;
   static char name[] = "twh";
   static char* argv[] = {name, nullptr};

@@ -2,6 +2,7 @@
 #include "app/studio/MainWindow.h"
 #include "app/studio/ModelsPanel.h"
 #include "app/studio/StudioStyle.h"
+#include "render/HeapRetention.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -49,6 +50,7 @@ void scheduleScreenshot(twh::studio::MainWindow& window, const QString& file, do
 } // namespace
 
 int main(int argc, char** argv) {
+  twh::render::retainHeapBetweenFrames();
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("twh-studio"));
   QApplication::setOrganizationName(QStringLiteral("twh"));
