@@ -6,12 +6,14 @@ target_link_libraries(twh_test_main PUBLIC Catch2::Catch2)
 
 set(TWH_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# twh_add_test(NAME [XVFB] [LOCK RESOURCE] SOURCES ... LIBS ...): one Catch2 executable, its
-# cases registered in CTest. XVFB: each case runs under its own Xvfb (tests/xvfb-test), one at
-# a time (parallel xvfb-run -a instances pick the same display), for tests that need a display
-# or OpenGL. LOCK: the cases never run at the same time as other cases holding RESOURCE.
+# twh_add_test(NAME [XVFB] [OPENGL] [LOCK RESOURCE] SOURCES ... LIBS ...): one Catch2
+# executable, its cases registered in CTest. XVFB: each case runs under its own Xvfb
+# (tests/xvfb-test), one at a time (parallel xvfb-run -a instances pick the same display), for
+# tests that need a display or OpenGL. OPENGL (implied by XVFB): the test, or a twh it starts,
+# renders with Mesa; labelled `opengl` for scripts/test --sanitize. LOCK: the cases never run
+# at the same time as other cases holding RESOURCE.
 function(twh_add_test name)
-  cmake_parse_arguments(ARG "XVFB" "LOCK" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "XVFB;OPENGL" "LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   set(locks)
   if(ARG_XVFB)
@@ -22,9 +24,16 @@ function(twh_add_test name)
   if(ARG_LOCK)
     list(APPEND locks ${ARG_LOCK})
   endif()
-  set(discover_options)
+  set(properties)
   if(locks)
-    set(discover_options PROPERTIES RESOURCE_LOCK "${locks}")
+    list(APPEND properties RESOURCE_LOCK "${locks}")
+  endif()
+  if(ARG_XVFB OR ARG_OPENGL)
+    list(APPEND properties LABELS opengl)
+  endif()
+  set(discover_options)
+  if(properties)
+    set(discover_options PROPERTIES ${properties})
   endif()
   target_link_libraries(${name} PRIVATE twh_test_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
