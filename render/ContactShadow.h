@@ -35,8 +35,9 @@ struct ShadowSquare {
 /// and release() with the same context current.
 class ContactShadow {
 public:
-  /// Texels along each side of the shadow texture.
-  static constexpr int kResolution = 128;
+  /// Texels along each side of the shadow texture: the shadow is soft (its Gaussian is
+  /// at least 2 cm wide), so 64 over a footprint of about 2 m looks the same as 128.
+  static constexpr int kResolution = 64;
   /// Casters beyond this many are left out (shadow.frag's kMaxCapsules).
   static constexpr int kMaxCapsules = 96;
 

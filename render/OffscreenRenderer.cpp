@@ -94,9 +94,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
     if (renderer_) renderer_->release();
     if (fxaa_) fxaa_->release();
-    multisampled_.reset();
-    resolved_.reset();
-    smoothed_.reset();
+    for (Targets& targets : targets_) targets = {};
     context_->doneCurrent();
   }
 }
@@ -105,32 +103,31 @@ std::string OffscreenRenderer::description() const {
   return description_;
 }
 
-Result<Done> OffscreenRenderer::ensureFramebuffers(int width, int height) {
+Result<Done> OffscreenRenderer::ensureFramebuffers(Targets& targets, int width, int height) {
   const QSize size(width, height);
-  if (resolved_ && resolved_->size() == size) return Done{};
-  multisampled_.reset();
-  resolved_.reset();
-  smoothed_.reset();
+  if (targets.resolved && targets.resolved->size() == size) return Done{};
+  targets = {};
   QOpenGLFramebufferObjectFormat format;
   format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
   format.setInternalTextureFormat(GL_RGBA8);
   if (samples_ > 1) {
     format.setSamples(samples_);
-    multisampled_ = std::make_unique<QOpenGLFramebufferObject>(size, format);
-    if (!multisampled_->isValid())
+    targets.multisampled = std::make_unique<QOpenGLFramebufferObject>(size, format);
+    if (!targets.multisampled->isValid())
       return Error{"", 0, "could not create a multisampled framebuffer"};
   }
   QOpenGLFramebufferObjectFormat plain;
   plain.setAttachment(samples_ > 1 ? QOpenGLFramebufferObject::NoAttachment
                                    : QOpenGLFramebufferObject::CombinedDepthStencil);
   plain.setInternalTextureFormat(GL_RGBA8);
-  resolved_ = std::make_unique<QOpenGLFramebufferObject>(size, plain);
-  if (!resolved_->isValid()) return Error{"", 0, "could not create a framebuffer"};
+  targets.resolved = std::make_unique<QOpenGLFramebufferObject>(size, plain);
+  if (!targets.resolved->isValid()) return Error{"", 0, "could not create a framebuffer"};
   if (fxaa_) {
     QOpenGLFramebufferObjectFormat colourOnly;
     colourOnly.setInternalTextureFormat(GL_RGBA8);
-    smoothed_ = std::make_unique<QOpenGLFramebufferObject>(size, colourOnly);
-    if (!smoothed_->isValid()) return Error{"", 0, "could not create the FXAA framebuffer"};
+    targets.smoothed = std::make_unique<QOpenGLFramebufferObject>(size, colourOnly);
+    if (!targets.smoothed->isValid())
+      return Error{"", 0, "could not create the FXAA framebuffer"};
   }
   return Done{};
 }
@@ -142,6 +139,19 @@ Result<QImage> OffscreenRenderer::render(const Scene& scene, Layout layout,
 
 Result<QImage> OffscreenRenderer::render(std::span<const Scene> scenes, Layout layout,
                                          std::span<const SceneView> views, int width, int height) {
+  if (!submitted_.empty())
+    return Error{"", 0, "render() while frames are in flight: collect them first"};
+  if (auto submittedFrame = submit(scenes, layout, views, width, height); !submittedFrame)
+    return submittedFrame.error();
+  return collect();
+}
+
+Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout layout,
+                                       std::span<const SceneView> views, int width, int height) {
+  if (submitted_.size() >= kInFlight)
+    return Error{"", 0,
+                 std::to_string(kInFlight) + " frames are in flight: collect one before "
+                                             "submitting another"};
   if (scenes.size() != 1 && int(scenes.size()) != paneCount(layout))
     return Error{"", 0,
                  "the layout has " + std::to_string(paneCount(layout)) + " panes but " +
@@ -156,50 +166,76 @@ Result<QImage> OffscreenRenderer::render(std::span<const Scene> scenes, Layout l
                      " is outside 16x16 to 8192x8192"};
   if (!context_->makeCurrent(surface_.get()))
     return Error{"", 0, "could not make the OpenGL context current"};
-  if (auto ready = ensureFramebuffers(width, height); !ready) {
+  // Frames in flight take turns: a frame never draws into one not yet read back.
+  const std::size_t slot = submissions_ % kInFlight;
+  Targets& targets = targets_[slot];
+  if (auto ready = ensureFramebuffers(targets, width, height); !ready) {
     context_->doneCurrent();
     return ready.error();
   }
-  QOpenGLFramebufferObject* target = multisampled_ ? multisampled_.get() : resolved_.get();
+  QOpenGLFramebufferObject* target =
+      targets.multisampled ? targets.multisampled.get() : targets.resolved.get();
   target->bind();
   auto* gl = context_->extraFunctions();
   gl->glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const std::vector<Pane> panes = layoutPanes(layout, width, height);
-  for (std::size_t i = 0; i < panes.size(); ++i) {
-    const Pane& pane = panes[i];
+  Submitted frame;
+  frame.targets = slot;
+  frame.panes = layoutPanes(layout, width, height);
+  frame.width = width, frame.height = height;
+  for (std::size_t i = 0; i < frame.panes.size(); ++i) {
+    const Pane& pane = frame.panes[i];
     renderer_->draw(scenes[scenes.size() == 1 ? 0 : i], views[i].camera,
                     {pane.x, height - pane.y - pane.height, pane.width, pane.height});
   }
-  if (multisampled_)
-    QOpenGLFramebufferObject::blitFramebuffer(resolved_.get(), multisampled_.get());
-  QOpenGLFramebufferObject* picture = resolved_.get();
+  if (targets.multisampled)
+    QOpenGLFramebufferObject::blitFramebuffer(targets.resolved.get(), targets.multisampled.get());
   if (fxaa_) {
     // Background, floor and labels have no hard edges: smooth only where characters are.
-    QOpenGLFramebufferObject::blitFramebuffer(smoothed_.get(), resolved_.get());
+    QOpenGLFramebufferObject::blitFramebuffer(targets.smoothed.get(), targets.resolved.get());
     std::vector<FxaaPass::Region> regions;
-    for (std::size_t i = 0; i < panes.size(); ++i)
-      regions.push_back(
-          characterRegion(scenes[scenes.size() == 1 ? 0 : i], views[i].camera, panes[i], height));
-    smoothed_->bind();
-    fxaa_->apply(resolved_->texture(), width, height, regions);
-    picture = smoothed_.get();
+    for (std::size_t i = 0; i < frame.panes.size(); ++i)
+      regions.push_back(characterRegion(scenes[scenes.size() == 1 ? 0 : i], views[i].camera,
+                                        frame.panes[i], height));
+    targets.smoothed->bind();
+    fxaa_->apply(targets.resolved->texture(), width, height, regions);
   }
+  // Hands the frame to Mesa's rasteriser threads now, not at the read-back.
+  gl->glFlush();
+  context_->doneCurrent();
+  frame.scenes.assign(scenes.begin(), scenes.end());
+  frame.views.assign(views.begin(), views.end());
+  submitted_.push_back(std::move(frame));
+  ++submissions_;
+  return Done{};
+}
+
+Result<QImage> OffscreenRenderer::collect() {
+  if (submitted_.empty()) return Error{"", 0, "no frame was submitted"};
+  Submitted frame = std::move(submitted_.front());
+  submitted_.pop_front();
+  if (!context_->makeCurrent(surface_.get()))
+    return Error{"", 0, "could not make the OpenGL context current"};
+  Targets& targets = targets_[frame.targets];
+  QOpenGLFramebufferObject* picture =
+      targets.smoothed ? targets.smoothed.get() : targets.resolved.get();
   // Every pass leaves alpha at 1, so the BGRA bytes are a ready Format_RGB32 image,
   // bottom row first.
-  QImage image(width, height, QImage::Format_RGB32);
+  QImage image(frame.width, frame.height, QImage::Format_RGB32);
   picture->bind();
+  auto* gl = context_->extraFunctions();
   gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl->glReadPixels(0, 0, width, height, GL_BGRA, GL_UNSIGNED_BYTE, image.bits());
+  gl->glReadPixels(0, 0, frame.width, frame.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bits());
   picture->release();
   context_->doneCurrent();
   image.mirror();
   QPainter painter(&image);
-  if (scenes.size() == 1)
-    paintPaneOverlay(painter, scenes[0], panes, views);
+  if (frame.scenes.size() == 1)
+    paintPaneOverlay(painter, frame.scenes[0], frame.panes, frame.views);
   else
-    for (std::size_t i = 0; i < panes.size(); ++i)
-      paintPaneOverlay(painter, scenes[i], {panes[i]}, views.subspan(i, 1));
+    for (std::size_t i = 0; i < frame.panes.size(); ++i)
+      paintPaneOverlay(painter, frame.scenes[i], {frame.panes[i]},
+                       std::span<const SceneView>(frame.views).subspan(i, 1));
   painter.end();
   return image;
 }

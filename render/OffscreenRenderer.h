@@ -5,9 +5,12 @@
 #include "render/Scene.h"
 
 #include <QImage>
+#include <array>
+#include <deque>
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 class QOffscreenSurface;
 class QOpenGLContext;
@@ -42,21 +45,49 @@ public:
   Result<QImage> render(std::span<const Scene> scenes, Layout layout,
                         std::span<const SceneView> views, int width, int height);
 
+  /// render() in two halves, so that a sequence of frames overlaps: submit() issues a
+  /// frame's drawing into a framebuffer of its own and returns while Mesa's threads
+  /// rasterise it; collect() reads back the oldest submitted frame (waiting for it) and
+  /// paints its labels. Up to kInFlight frames may be submitted and not yet collected;
+  /// render() needs none in flight.
+  Result<Done> submit(std::span<const Scene> scenes, Layout layout,
+                      std::span<const SceneView> views, int width, int height);
+  Result<QImage> collect();
+  std::size_t inFlight() const { return submitted_.size(); }
+  /// Forgets the frames in flight (after a failure or a cancel part way).
+  void discardInFlight() { submitted_.clear(); }
+  static constexpr std::size_t kInFlight = 2;
+
   /// "vendor, renderer, version" of the context, for reports.
   std::string description() const;
 
 private:
+  /// The framebuffers of one frame in flight.
+  struct Targets {
+    std::unique_ptr<QOpenGLFramebufferObject> multisampled; ///< drawn into with MSAA
+    std::unique_ptr<QOpenGLFramebufferObject> resolved; ///< the picture (drawn into without MSAA)
+    std::unique_ptr<QOpenGLFramebufferObject> smoothed; ///< resolved after FXAA
+  };
+  /// A submitted frame: where it is drawn and what its labels need.
+  struct Submitted {
+    std::size_t targets = 0;
+    std::vector<Scene> scenes;
+    std::vector<SceneView> views;
+    std::vector<Pane> panes;
+    int width = 0, height = 0;
+  };
+
   OffscreenRenderer();
-  Result<Done> ensureFramebuffers(int width, int height);
+  Result<Done> ensureFramebuffers(Targets& targets, int width, int height);
 
   int samples_ = 4;
   std::unique_ptr<QOpenGLContext> context_;
   std::unique_ptr<QOffscreenSurface> surface_;
   std::unique_ptr<SceneRenderer> renderer_;
-  std::unique_ptr<FxaaPass> fxaa_;                         ///< null without FXAA
-  std::unique_ptr<QOpenGLFramebufferObject> multisampled_; ///< drawn into with MSAA
-  std::unique_ptr<QOpenGLFramebufferObject> resolved_; ///< the picture (drawn into without MSAA)
-  std::unique_ptr<QOpenGLFramebufferObject> smoothed_; ///< resolved_ after FXAA
+  std::unique_ptr<FxaaPass> fxaa_; ///< null without FXAA
+  std::array<Targets, kInFlight> targets_;
+  std::deque<Submitted> submitted_;
+  std::size_t submissions_ = 0;
   std::string description_;
 };
 

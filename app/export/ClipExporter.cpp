@@ -68,18 +68,47 @@ Result<ExportSummary> exportClip(const ExportInput& input, const ExportSettings&
   EncodeWorker worker(*sink.value(), kQueuedFrames);
   std::vector<render::Scene> scenes;
   std::vector<render::SceneView> views;
-  for (std::size_t i = 0; i < range->frames; ++i) {
+  // Frame i is submitted before frame i - 1 is read back, so that Mesa rasterises one frame
+  // while this thread prepares and draws the next.
+  const struct DiscardOnReturn {
+    render::OffscreenRenderer& renderer;
+    ~DiscardOnReturn() { renderer.discardInFlight(); }
+  } discard{renderer};
+  std::size_t collected = 0;
+  auto collectOne = [&]() -> Result<bool> {
+    const auto collectStart = Clock::now();
+    auto image = renderer.collect();
+    if (!image) return image.error();
+    if (settings.burnIn) paintBurnIn(image.value(), input.takeName, range->timeOf(collected));
+    if (settings.burnInAnnotations && input.annotations)
+      paintAnnotationBurnIn(image.value(),
+                            annotationLines(*input.annotations, range->timeOf(collected)));
+    summary.renderSeconds += secondsSince(collectStart);
+    ++collected;
+    if (!worker.push(std::move(image.value()))) return false;
+    if (control.progress) control.progress(collected, range->frames);
+    return true;
+  };
+  bool encoding = true;
+  for (std::size_t i = 0; i < range->frames && encoding; ++i) {
     if (control.cancel && control.cancel->load()) return Error{"", 0, kExportCancelled};
+    if (renderer.inFlight() == render::OffscreenRenderer::kInFlight) {
+      auto pushed = collectOne();
+      if (!pushed) return pushed.error();
+      encoding = pushed.value();
+    }
     const auto frameStart = Clock::now();
     clip->frame(i, scenes, views);
-    auto image = renderer.render(scenes, clip->layout(), views, settings.width, settings.height);
-    if (!image) return image.error();
-    if (settings.burnIn) paintBurnIn(image.value(), input.takeName, range->timeOf(i));
-    if (settings.burnInAnnotations && input.annotations)
-      paintAnnotationBurnIn(image.value(), annotationLines(*input.annotations, range->timeOf(i)));
+    if (auto submitted =
+            renderer.submit(scenes, clip->layout(), views, settings.width, settings.height);
+        !submitted)
+      return submitted.error();
     summary.renderSeconds += secondsSince(frameStart);
-    if (!worker.push(std::move(image.value()))) break;
-    if (control.progress) control.progress(i + 1, range->frames);
+  }
+  while (encoding && renderer.inFlight() > 0) {
+    auto pushed = collectOne();
+    if (!pushed) return pushed.error();
+    encoding = pushed.value();
   }
   if (auto encoded = worker.finish(); !encoded) return encoded.error();
   summary.encodeSeconds = worker.busySeconds();

@@ -229,6 +229,32 @@ TEST_CASE("the same scene renders to identical pixels") {
   CHECK(draw(scene, camera) == draw(scene, camera));
 }
 
+TEST_CASE("frames submitted two at a time read back as the same pictures as one at a time") {
+  Scene straight = demoScene();
+  Scene bent = demoScene();
+  bent.characters.front().pose = posed(60.0);
+  const Camera camera = preset(CameraPreset::Hands, straight);
+  const QImage straightAlone = draw(straight, camera);
+  const QImage bentAlone = draw(bent, camera);
+  REQUIRE(straightAlone != bentAlone);
+  const SceneView view{camera, "hands"};
+  OffscreenRenderer& gl = renderer();
+  REQUIRE(gl.submit({&straight, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  REQUIRE(gl.submit({&bent, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  CHECK(gl.inFlight() == 2);
+  // A third frame would draw into the first one's framebuffer before it is read.
+  CHECK_FALSE(gl.submit({&bent, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  CHECK_FALSE(gl.render(straight, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  auto first = gl.collect();
+  auto second = gl.collect();
+  REQUIRE(first.ok());
+  REQUIRE(second.ok());
+  // The labels are painted at collection too: the views carry one here.
+  CHECK(differing(first.value(), straightAlone, QRect(0, 40, kWidth, kHeight - 40), 0) == 0);
+  CHECK(differing(second.value(), bentAlone, QRect(0, 40, kWidth, kHeight - 40), 0) == 0);
+  CHECK_FALSE(gl.collect().ok());
+}
+
 TEST_CASE("resizing and re-creating the renderer keeps the pictures") {
   const Scene scene = demoScene();
   const Camera camera = preset(CameraPreset::Front, scene, 200, 150);
