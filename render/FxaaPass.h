@@ -31,8 +31,8 @@ public:
   };
 
   /// Draws the smoothed `texture` (an RGBA image of width x height) into the regions of
-  /// the framebuffer bound now (of the same size), which holds the unsmoothed image
-  /// elsewhere: only where something has edges to smooth need the pass be paid for.
+  /// the framebuffer bound now (of the same size), leaving the rest of it alone: only
+  /// where something has edges to smooth need the pass be paid for.
   void apply(unsigned texture, int width, int height, std::span<const Region> regions);
 
 private:

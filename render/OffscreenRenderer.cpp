@@ -192,13 +192,13 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout lay
     QOpenGLFramebufferObject::blitFramebuffer(targets.resolved.get(), targets.multisampled.get());
   if (fxaa_) {
     // Background, floor and labels have no hard edges: smooth only where characters are.
-    QOpenGLFramebufferObject::blitFramebuffer(targets.smoothed.get(), targets.resolved.get());
-    std::vector<FxaaPass::Region> regions;
+    // Only those regions of `smoothed` are drawn and read back: copying the rest over from
+    // `resolved` (a blit) would make this thread wait for the frame's rasterisation.
     for (std::size_t i = 0; i < frame.panes.size(); ++i)
-      regions.push_back(characterRegion(scenes[scenes.size() == 1 ? 0 : i], views[i].camera,
-                                        frame.panes[i], height));
+      frame.smoothedRegions.push_back(characterRegion(scenes[scenes.size() == 1 ? 0 : i],
+                                                      views[i].camera, frame.panes[i], height));
     targets.smoothed->bind();
-    fxaa_->apply(targets.resolved->texture(), width, height, regions);
+    fxaa_->apply(targets.resolved->texture(), width, height, frame.smoothedRegions);
   }
   // Hands the frame to Mesa's rasteriser threads now, not at the read-back.
   gl->glFlush();
@@ -217,16 +217,25 @@ Result<QImage> OffscreenRenderer::collect() {
   if (!context_->makeCurrent(surface_.get()))
     return Error{"", 0, "could not make the OpenGL context current"};
   Targets& targets = targets_[frame.targets];
-  QOpenGLFramebufferObject* picture =
-      targets.smoothed ? targets.smoothed.get() : targets.resolved.get();
   // Every pass leaves alpha at 1, so the BGRA bytes are a ready Format_RGB32 image,
-  // bottom row first.
+  // bottom row first: the whole picture, then the smoothed regions over it.
   QImage image(frame.width, frame.height, QImage::Format_RGB32);
-  picture->bind();
   auto* gl = context_->extraFunctions();
   gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  targets.resolved->bind();
   gl->glReadPixels(0, 0, frame.width, frame.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bits());
-  picture->release();
+  if (targets.smoothed) {
+    targets.smoothed->bind();
+    gl->glPixelStorei(GL_PACK_ROW_LENGTH, frame.width);
+    for (const FxaaPass::Region& region : frame.smoothedRegions)
+      if (region.width > 0 && region.height > 0)
+        gl->glReadPixels(region.x, region.y, region.width, region.height, GL_BGRA,
+                         GL_UNSIGNED_BYTE,
+                         image.bits() + (std::size_t(region.y) * std::size_t(frame.width) +
+                                         std::size_t(region.x)) * 4);
+    gl->glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  }
+  QOpenGLFramebufferObject::bindDefault();
   context_->doneCurrent();
   image.mirror();
   QPainter painter(&image);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Error.h"
+#include "render/FxaaPass.h"
 #include "render/Layout.h"
 #include "render/Scene.h"
 
@@ -18,7 +19,6 @@ class QOpenGLFramebufferObject;
 
 namespace twh::render {
 
-class FxaaPass;
 class SceneRenderer;
 
 /// Renders scenes to images with its own OpenGL 3.3 core context, through the same
@@ -66,7 +66,7 @@ private:
   struct Targets {
     std::unique_ptr<QOpenGLFramebufferObject> multisampled; ///< drawn into with MSAA
     std::unique_ptr<QOpenGLFramebufferObject> resolved; ///< the picture (drawn into without MSAA)
-    std::unique_ptr<QOpenGLFramebufferObject> smoothed; ///< resolved after FXAA
+    std::unique_ptr<QOpenGLFramebufferObject> smoothed; ///< FXAA of resolved, in regions
   };
   /// A submitted frame: where it is drawn and what its labels need.
   struct Submitted {
@@ -74,6 +74,7 @@ private:
     std::vector<Scene> scenes;
     std::vector<SceneView> views;
     std::vector<Pane> panes;
+    std::vector<FxaaPass::Region> smoothedRegions; ///< drawn into Targets::smoothed
     int width = 0, height = 0;
   };
 
