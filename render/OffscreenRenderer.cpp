@@ -94,7 +94,8 @@ OffscreenRenderer::~OffscreenRenderer() {
   if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
     if (renderer_) renderer_->release();
     if (fxaa_) fxaa_->release();
-    for (Targets& targets : targets_) targets = {};
+    for (Targets& targets : targets_)
+      targets = {};
     context_->doneCurrent();
   }
 }
@@ -126,8 +127,7 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(Targets& targets, int width, 
     QOpenGLFramebufferObjectFormat colourOnly;
     colourOnly.setInternalTextureFormat(GL_RGBA8);
     targets.smoothed = std::make_unique<QOpenGLFramebufferObject>(size, colourOnly);
-    if (!targets.smoothed->isValid())
-      return Error{"", 0, "could not create the FXAA framebuffer"};
+    if (!targets.smoothed->isValid()) return Error{"", 0, "could not create the FXAA framebuffer"};
   }
   return Done{};
 }
@@ -229,10 +229,10 @@ Result<QImage> OffscreenRenderer::collect() {
     gl->glPixelStorei(GL_PACK_ROW_LENGTH, frame.width);
     for (const FxaaPass::Region& region : frame.smoothedRegions)
       if (region.width > 0 && region.height > 0)
-        gl->glReadPixels(region.x, region.y, region.width, region.height, GL_BGRA,
-                         GL_UNSIGNED_BYTE,
-                         image.bits() + (std::size_t(region.y) * std::size_t(frame.width) +
-                                         std::size_t(region.x)) * 4);
+        gl->glReadPixels(
+            region.x, region.y, region.width, region.height, GL_BGRA, GL_UNSIGNED_BYTE,
+            image.bits() +
+                (std::size_t(region.y) * std::size_t(frame.width) + std::size_t(region.x)) * 4);
     gl->glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   }
   QOpenGLFramebufferObject::bindDefault();

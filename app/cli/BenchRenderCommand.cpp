@@ -35,6 +35,15 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
   scene.characters.front().ghosts.push_back({{}, render::kGhostColours[0], "seed 2"});
   std::vector<render::SceneView> views(presets.size());
   std::uint64_t checksum = 0;
+  auto collect = [&] {
+    auto image = renderer.collect();
+    if (!image) {
+      std::cerr << "twh: " << image.error().text() << "\n";
+      return false;
+    }
+    checksum += image->constBits()[std::size_t(image->sizeInBytes() / 2)];
+    return true;
+  };
   std::chrono::steady_clock::time_point start;
   std::clock_t cpuStart = 0;
   for (std::size_t i = 0; i < frames + kWarmUpFrames; ++i) {
@@ -46,13 +55,16 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
       views[p] = {
           render::presetCamera(presets[p], scene, float(panes[p].width) / float(panes[p].height)),
           std::string(render::cameraPresetName(presets[p]))};
-    auto image = renderer.render(scene, layout, views, kWidth, kHeight);
-    if (!image) {
-      std::cerr << "twh: " << image.error().text() << "\n";
+    // As export: frame i is submitted before frame i - 1 is read back.
+    if (renderer.inFlight() == render::OffscreenRenderer::kInFlight && !collect())
+      return std::nullopt;
+    if (auto submitted = renderer.submit({&scene, 1}, layout, views, kWidth, kHeight); !submitted) {
+      std::cerr << "twh: " << submitted.error().text() << "\n";
       return std::nullopt;
     }
-    checksum += image->constBits()[std::size_t(image->sizeInBytes() / 2)];
   }
+  while (renderer.inFlight() > 0)
+    if (!collect()) return std::nullopt;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;

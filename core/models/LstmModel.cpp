@@ -48,7 +48,8 @@ public:
     const torch::Tensor encoded = net_->encode(takeTensor(inputs, frames));
     if (exactRecurrence()) return toVector(net_->decode(net_->recur(encoded)));
     const Segments segments = segmentsOf(std::int64_t(frames), spec().trainSteps);
-    const torch::Tensor h = segments.join(net_->recur(segments.split(encoded)), std::int64_t(frames));
+    const torch::Tensor h =
+        segments.join(net_->recur(segments.split(encoded)), std::int64_t(frames));
     return toVector(net_->decode(h));
   }
 

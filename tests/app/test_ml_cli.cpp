@@ -1,20 +1,17 @@
-#include <catch2/catch.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-
-#include <nlohmann/json.hpp>
-
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
 #include "tests/app/TwhProcess.h"
 
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 namespace fs = std::filesystem;
 
 namespace {
-
 
 struct Folder {
   fs::path path = fs::temp_directory_path() / ("twh-ml-cli-" + std::to_string(::getpid()));
@@ -45,8 +42,8 @@ TEST_CASE("twh model --arch gives the parameter count of a preset") {
 
 TEST_CASE("twh train, model and synth work end to end on demo takes") {
   const fs::path model = folder() / "lstm.twhm";
-  const TwhRun train = runTwh("train --arch lstm --data " + (folder() / "takes").string() + " --out " +
-                           model.string() + " --epochs 3 --seed 2 --threads 1");
+  const TwhRun train = runTwh("train --arch lstm --data " + (folder() / "takes").string() +
+                              " --out " + model.string() + " --epochs 3 --seed 2 --threads 1");
   INFO(train.err);
   REQUIRE(train.status == 0);
   CHECK(train.err.find("epoch 3/3") != std::string::npos);
@@ -117,7 +114,7 @@ TEST_CASE("twh synth runs the demo LSTM and VRNN in segments as closely as --exa
     double largest = 0.0;
     for (std::size_t i = 0; i < a->motion.values.size(); ++i)
       largest = std::max(largest, std::abs(double(a->motion.values[i] - b->motion.values[i])));
-    CHECK(largest > 0.0); // the segments really ran: their warm-ups start from zero states
+    CHECK(largest > 0.0);  // the segments really ran: their warm-ups start from zero states
     CHECK(largest < 0.05); // degrees
   }
 }
