@@ -173,11 +173,18 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
   const float minDistance = 0.05f * mesh->frame_.unit;
   auto& vertices = mesh->vertices_;
   auto& indices = mesh->indices_;
-  const IndexRange trunkRange = appendShapes(trunk, true, hood, minDistance, vertices, indices);
-  mesh->leftHand_ = appendShapes(left, true, hood, minDistance, vertices, indices);
-  mesh->rightHand_ = appendShapes(right, true, hood, minDistance, vertices, indices);
-  mesh->body_ = {trunkRange.first,
-                 trunkRange.count + mesh->leftHand_.count + mesh->rightHand_.count};
+  for (Detail detail : {Detail::Full, Detail::Coarse}) {
+    if (detail == Detail::Coarse)
+      for (auto* shapes : {&trunk, &left, &right})
+        for (SegmentShape& shape : *shapes)
+          shape.around = std::max(6, shape.around / 2);
+    Level& level = mesh->levels_[int(detail)];
+    const IndexRange trunkRange = appendShapes(trunk, true, hood, minDistance, vertices, indices);
+    level.leftHand = appendShapes(left, true, hood, minDistance, vertices, indices);
+    level.rightHand = appendShapes(right, true, hood, minDistance, vertices, indices);
+    level.body = {trunkRange.first,
+                  trunkRange.count + level.leftHand.count + level.rightHand.count};
+  }
   mesh->skeleton_ = appendShapes(skeletonShapes(skeleton, mesh->bind_, mesh->frame_), false, hood,
                                  minDistance, vertices, indices);
   return std::shared_ptr<const CharacterMesh>(std::move(mesh));
@@ -235,11 +242,13 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
   }
   auto& indices = mesh->indices_;
   indices = trunk;
-  mesh->leftHand_ = {std::uint32_t(indices.size()), std::uint32_t(left.size())};
+  Level imported;
+  imported.leftHand = {std::uint32_t(indices.size()), std::uint32_t(left.size())};
   indices.insert(indices.end(), left.begin(), left.end());
-  mesh->rightHand_ = {std::uint32_t(indices.size()), std::uint32_t(right.size())};
+  imported.rightHand = {std::uint32_t(indices.size()), std::uint32_t(right.size())};
   indices.insert(indices.end(), right.begin(), right.end());
-  mesh->body_ = {0, std::uint32_t(indices.size())};
+  imported.body = {0, std::uint32_t(indices.size())};
+  mesh->levels_ = {imported, imported};
 
   const auto boneBase = std::uint32_t(mesh->vertices_.size());
   for (std::size_t v = firstBoneVertex; v < generatedVertices.size(); ++v) {

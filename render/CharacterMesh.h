@@ -76,12 +76,19 @@ public:
   static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton,
                                                             const ImportedBody& body);
 
+  /// How finely the body is tessellated: Coarse has half the vertices around each piece
+  /// (12,656 triangles for the TWH skeleton against 31,104), for views where the body is
+  /// small on screen. An imported body has one level: both give it.
+  enum class Detail { Full, Coarse };
+
   const std::vector<SkinnedVertex>& vertices() const { return vertices_; }
   const std::vector<std::uint32_t>& indices() const { return indices_; }
   /// The whole body; leftHand and rightHand are sub-ranges of it (palm and fingers).
-  IndexRange body() const { return body_; }
-  IndexRange leftHand() const { return leftHand_; }
-  IndexRange rightHand() const { return rightHand_; }
+  IndexRange body(Detail detail = Detail::Full) const { return levels_[int(detail)].body; }
+  IndexRange leftHand(Detail detail = Detail::Full) const { return levels_[int(detail)].leftHand; }
+  IndexRange rightHand(Detail detail = Detail::Full) const {
+    return levels_[int(detail)].rightHand;
+  }
   /// Bones and joint balls.
   IndexRange skeleton() const { return skeleton_; }
   const std::vector<ShadowCapsule>& shadowCapsules() const { return shadowCapsules_; }
@@ -96,9 +103,13 @@ public:
   bool skinMatrices(std::span<const Transform> pose, std::span<glm::mat4> out) const;
 
 private:
+  struct Level {
+    IndexRange body, leftHand, rightHand;
+  };
   std::vector<SkinnedVertex> vertices_;
   std::vector<std::uint32_t> indices_;
-  IndexRange body_, leftHand_, rightHand_, skeleton_;
+  std::array<Level, 2> levels_; ///< by Detail
+  IndexRange skeleton_;
   std::vector<ShadowCapsule> shadowCapsules_;
   std::vector<glm::dmat4> inverseBind_;
   BindPositions bind_;

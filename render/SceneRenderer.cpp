@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace twh::render {
 namespace {
@@ -34,6 +35,23 @@ Result<std::unique_ptr<QOpenGLShaderProgram>> buildProgram(const char* name, con
 
 bool drawable(const SceneCharacter& character) {
   return character.mesh && character.pose.size() == character.mesh->jointCount();
+}
+
+/// Bodies shorter than this on screen (an adult's 172 cm at the hips' depth) are drawn
+/// with the coarse mesh, whose pieces are still more than a few pixels per side there.
+constexpr float kCoarseBelowPixels = 400.0f;
+
+CharacterMesh::Detail detailFor(const SceneCharacter& character, const Camera& camera,
+                                const Viewport& viewport) {
+  const CharacterMesh& mesh = *character.mesh;
+  const glm::vec3 hips(character.pose[std::size_t(mesh.landmarks().hips)].translation);
+  const glm::vec3 eye = camera.position();
+  const float depth = glm::dot(hips - eye, glm::normalize(camera.target - eye));
+  if (depth <= 0.0f) return CharacterMesh::Detail::Full;
+  const float focal = 0.5f * float(viewport.height) /
+                      std::tan(glm::radians(std::clamp(camera.fovY, 5.0f, 120.0f)) * 0.5f);
+  const float height = 172.0f * mesh.frame().unit * focal / depth;
+  return height < kCoarseBelowPixels ? CharacterMesh::Detail::Coarse : CharacterMesh::Detail::Full;
 }
 
 } // namespace
@@ -273,6 +291,7 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
     if (!drawable(character)) continue;
     const GpuMesh* gpu = upload(character.mesh);
     const CharacterMesh& mesh = *character.mesh;
+    const CharacterMesh::Detail detail = detailFor(character, camera, viewport);
     gl_->glBindVertexArray(gpu->vao);
     setSkin(skins[c]);
     surface_->setUniformValue("uInflate", 0.0f);
@@ -284,16 +303,16 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
     }
     if (scene.mode == DrawMode::Mesh) {
       setColour(character.colour, 1.0f);
-      drawRange(mesh.body());
+      drawRange(mesh.body(detail));
     } else if (scene.mode == DrawMode::Both) {
       gl_->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      drawRange(mesh.body());
+      drawRange(mesh.body(detail));
       gl_->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       gl_->glEnable(GL_BLEND);
       gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
       gl_->glDepthMask(GL_FALSE);
       setColour(character.colour, kXrayAlpha);
-      drawRange(mesh.body());
+      drawRange(mesh.body(detail));
       gl_->glDepthMask(GL_TRUE);
       gl_->glDisable(GL_BLEND);
     }
@@ -306,6 +325,7 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
       if (!drawable(character)) continue;
       const GpuMesh* gpu = upload(character.mesh);
       const CharacterMesh& mesh = *character.mesh;
+      const CharacterMesh::Detail detail = detailFor(character, camera, viewport);
       gl_->glBindVertexArray(gpu->vao);
       surface_->setUniformValue("uInflate", 0.15f * mesh.frame().unit);
       std::vector<glm::mat4> skin(mesh.jointCount());
@@ -313,8 +333,8 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
         if (!mesh.skinMatrices(ghost.pose, skin)) continue;
         setSkin(skin);
         setColour(ghost.colour, kGhostAlpha);
-        drawRange(mesh.leftHand());
-        drawRange(mesh.rightHand());
+        drawRange(mesh.leftHand(detail));
+        drawRange(mesh.rightHand(detail));
       }
     }
     gl_->glDepthMask(GL_TRUE);

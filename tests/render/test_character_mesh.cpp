@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <set>
 
 using namespace twh;
 using namespace twh::render;
@@ -61,8 +62,12 @@ TEST_CASE("the body mesh has valid skinning weights over at most four bones") {
   }
   for (std::uint32_t index : mesh->indices())
     REQUIRE(index < mesh->vertices().size());
+  using Detail = CharacterMesh::Detail;
   CHECK(mesh->body().count % 3 == 0);
-  CHECK(mesh->skeleton().first == mesh->body().first + mesh->body().count);
+  // Full body, coarse body, skeleton: one after the other in the index buffer.
+  CHECK(mesh->body(Detail::Coarse).first == mesh->body().first + mesh->body().count);
+  CHECK(mesh->skeleton().first ==
+        mesh->body(Detail::Coarse).first + mesh->body(Detail::Coarse).count);
 }
 
 TEST_CASE("every finger segment carries geometry and face joints carry none") {
@@ -88,6 +93,36 @@ TEST_CASE("every finger segment carries geometry and face joints carry none") {
   CHECK(mesh->rightHand().count > 0);
   CHECK(mesh->landmarks().leftHand.size() == 17);
   CHECK(mesh->landmarks().rightHand.size() == 17);
+}
+
+TEST_CASE("the coarse level has a fraction of the triangles and the same pieces") {
+  using Detail = CharacterMesh::Detail;
+  const auto mesh = demoMesh();
+  const std::uint32_t full = mesh->body(Detail::Full).count;
+  const std::uint32_t coarse = mesh->body(Detail::Coarse).count;
+  INFO("full " << full / 3 << " triangles, coarse " << coarse / 3);
+  CHECK(coarse > 0);
+  CHECK(coarse * 2 < full);
+  for (auto hand : {&CharacterMesh::leftHand, &CharacterMesh::rightHand}) {
+    const IndexRange range = (mesh.get()->*hand)(Detail::Coarse);
+    const IndexRange body = mesh->body(Detail::Coarse);
+    CHECK(range.count > 0);
+    CHECK(range.first >= body.first);
+    CHECK(range.first + range.count <= body.first + body.count);
+  }
+  // Both levels cover the same bones: every bone that carries the full body carries the
+  // coarse one.
+  std::set<int> fullBones, coarseBones;
+  for (auto [detail, bones] :
+       {std::pair{Detail::Full, &fullBones}, {Detail::Coarse, &coarseBones}}) {
+    const IndexRange range = mesh->body(detail);
+    for (std::uint32_t i = range.first; i < range.first + range.count; ++i) {
+      const SkinnedVertex& v = mesh->vertices()[mesh->indices()[i]];
+      bones->insert(v.bones[std::size_t(std::max_element(v.weights.begin(), v.weights.end()) -
+                                        v.weights.begin())]);
+    }
+  }
+  CHECK(coarseBones == fullBones);
 }
 
 TEST_CASE("skinning keeps rigidly bound vertices at their distance from the bone") {
