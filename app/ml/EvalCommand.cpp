@@ -126,7 +126,9 @@ int runEval(const std::vector<std::string>& args) {
       "Compares each model's synthesized fingers with the capture on every take of DIR that\n"
       "has finger capture, next to two baselines built from the training takes: the mean\n"
       "pose, and the nearest neighbour (the fingers of the training frame whose normalised\n"
-      "model inputs are closest; exact search). Figures: joint-angle error (degrees),\n"
+      "model inputs are closest; exact search over the training frames, or over a seeded\n"
+      "uniform sample of 250,000 of them when there are more). Figures: joint-angle error "
+      "(degrees),\n"
       "fingertip error in the wrist frame (cm), fingertip jerk (m/s^3; the capture's too)\n"
       "and the Hellinger distance of fingertip speed histograms. The training takes are the\n"
       "folder the models' training summary records, or --train.",
@@ -217,8 +219,8 @@ int runEval(const std::vector<std::string>& args) {
   }
   if (takes == 0) return failUsage(data.string() + ": no take with finger capture to evaluate on");
   std::cerr << "evaluated " << models.size() << " models and 2 baselines on " << takes
-            << " takes; nearest-neighbour search over " << baselines->frames()
-            << " training frames took " << nearestSeconds << " s, all "
+            << " takes; nearest-neighbour search over " << baselines->referenceFrames() << " of "
+            << baselines->frames() << " training frames took " << nearestSeconds << " s, all "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
             << " s\n";
   if (cmd.has("json")) {
@@ -230,6 +232,8 @@ int runEval(const std::vector<std::string>& args) {
     for (const Method& m : references)
       out["baselines"].push_back(scoresJson(m));
     out["takes"] = takes;
+    out["training_frames"] = baselines->frames();
+    out["reference_frames"] = baselines->referenceFrames();
     out["data"] = fs::absolute(data).lexically_normal().string();
     out["train"] = fs::absolute(*train).lexically_normal().string();
     std::cout << out.dump(2) << "\n";

@@ -32,34 +32,48 @@ glm::dquat quatAt(const float* q) {
 
 } // namespace
 
+FingerBaselines::FingerBaselines(std::size_t maxReferenceFrames, std::uint64_t seed)
+    : maxReferenceFrames_(std::max<std::size_t>(maxReferenceFrames, 1)), sampler_(seed),
+      mean_(kFingerJointCount, glm::dquat(0, 0, 0, 0)) {}
+
+void FingerBaselines::store(std::size_t row, const TakeFrames& take, std::size_t f) {
+  std::copy_n(take.inputs.data() + f * kInputDim, kInputDim, inputs_.data() + row * kPaddedDim);
+  std::copy_n(take.fingerQuats.data() + f * kFingerJointCount * 4, kFingerJointCount * 4,
+              fingerQuats_.data() + row * kFingerJointCount * 4);
+}
+
 void FingerBaselines::add(const TakeFrames& take) {
   if (!take.hasFingers) return;
   for (std::size_t f = 0; f < take.frames; ++f) {
-    const float* row = take.inputs.data() + f * kInputDim;
-    inputs_.insert(inputs_.end(), row, row + kInputDim);
-    inputs_.resize(inputs_.size() + kPaddedDim - kInputDim, 0.0f);
+    const float* quats = take.fingerQuats.data() + f * kFingerJointCount * 4;
+    if (firstPose_.empty())
+      for (std::size_t j = 0; j < kFingerJointCount; ++j)
+        firstPose_.push_back(quatAt(quats + j * 4));
+    for (std::size_t j = 0; j < kFingerJointCount; ++j)
+      mean_[j] += alignHemisphere(quatAt(quats + j * 4), firstPose_[j]);
+    // Reservoir sampling: every training frame seen so far is kept with the same chance.
+    if (kept_ < maxReferenceFrames_) {
+      inputs_.resize((kept_ + 1) * kPaddedDim, 0.0f);
+      fingerQuats_.resize((kept_ + 1) * kFingerJointCount * 4);
+      store(kept_++, take, f);
+    } else if (const std::uint64_t slot = sampler_() % (frames_ + 1); slot < kept_) {
+      store(std::size_t(slot), take, f);
+    }
+    ++frames_;
   }
-  fingerQuats_.insert(fingerQuats_.end(), take.fingerQuats.begin(), take.fingerQuats.end());
-  frames_ += take.frames;
 }
 
 void FingerBaselines::finish() {
   NormalisationBuilder builder(kInputDim);
-  for (std::size_t f = 0; f < frames_; ++f)
+  for (std::size_t f = 0; f < kept_; ++f)
     builder.add(std::span<const float>(inputs_.data() + f * kPaddedDim, kInputDim));
   normalisation_ = builder.build();
-  norms_.resize(frames_);
-  for (std::size_t f = 0; f < frames_; ++f) {
+  norms_.resize(kept_);
+  for (std::size_t f = 0; f < kept_; ++f) {
     float* row = inputs_.data() + f * kPaddedDim;
     normalisation_.normalise(std::span<float>(row, kInputDim));
     norms_[f] = dot<kPaddedDim>(row, row);
   }
-  mean_.assign(kFingerJointCount, glm::dquat(0, 0, 0, 0));
-  for (std::size_t f = 0; f < frames_; ++f)
-    for (std::size_t j = 0; j < kFingerJointCount; ++j) {
-      const glm::dquat q = quatAt(fingerQuats_.data() + (f * kFingerJointCount + j) * 4);
-      mean_[j] += alignHemisphere(q, quatAt(fingerQuats_.data() + j * 4));
-    }
   for (glm::dquat& q : mean_)
     q = glm::length(q) > 1e-12 ? glm::normalize(q) : glm::dquat(1, 0, 0, 0);
 }
@@ -87,7 +101,7 @@ std::vector<glm::dquat> FingerBaselines::nearestNeighbour(const TakeFrames& take
     std::array<float, kBlock> best;
     best.fill(std::numeric_limits<float>::infinity());
     std::array<std::size_t, kBlock> nearest{};
-    for (std::size_t t = 0; t < frames_; ++t) {
+    for (std::size_t t = 0; t < kept_; ++t) {
       const float* row = inputs_.data() + t * kPaddedDim;
       for (std::size_t q = 0; q < count; ++q) {
         const float distance = norms_[t] - 2.0f * dot<kPaddedDim>(row, &queries[q * kPaddedDim]);

@@ -4,7 +4,9 @@
 #include "core/synthesis/TakeFrames.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <glm/gtc/quaternion.hpp>
+#include <random>
 #include <vector>
 
 namespace twh {
@@ -13,19 +15,28 @@ namespace twh {
 /// at the model rate (10 fps):
 ///  - mean pose: per finger joint, the normalised sum of its training rotations (each
 ///    aligned to the hemisphere of the first), on every frame;
-///  - nearest neighbour: for each frame, the captured fingers of the training frame whose
+///  - nearest neighbour: for each frame, the captured fingers of the reference frame whose
 ///    inputs are closest in Euclidean distance after normalising every input dimension
-///    by the training set's mean and std (all 184 inputs: upper-body rotations, their
+///    by the reference frames' mean and std (all 184 inputs: upper-body rotations, their
 ///    velocities, head-to-wrist transforms, loudness and alpha ratio). Exact brute-force
-///    search: queries x training frames x 184 multiply-adds, in blocks of queries so each
-///    training row is read once per block; the training set is held in memory (184 + 128
-///    floats a frame, 1.25 KB).
+///    search: queries x reference frames x 184 multiply-adds, in blocks of queries so each
+///    reference row is read once per block. The reference frames are the training frames,
+///    or, past `maxReferenceFrames`, a uniform sample of them (reservoir sampling, seeded):
+///    the full dataset (~1.8M frames) would need 2.2 GB and hours of search, the default
+///    250,000 (~7 hours of takes) 300 MB and a few seconds per 10-minute take.
 class FingerBaselines {
 public:
+  static constexpr std::size_t kDefaultReferenceFrames = 250'000;
+
+  explicit FingerBaselines(std::size_t maxReferenceFrames = kDefaultReferenceFrames,
+                           std::uint64_t seed = 1);
+
   /// Adds a training take; takes without finger capture are ignored.
   void add(const TakeFrames& take);
-  /// Training frames added so far.
+  /// Training frames added so far (the mean pose is over all of them).
   std::size_t frames() const { return frames_; }
+  /// Frames the nearest neighbour searches: min(frames(), maxReferenceFrames).
+  std::size_t referenceFrames() const { return kept_; }
 
   /// Call once after the last add() and before the queries (frames() > 0).
   void finish();
@@ -39,12 +50,19 @@ public:
 private:
   static constexpr std::size_t kPaddedDim = 192; ///< kInputDim rounded up to 16 lanes
 
+  /// Writes training frame `f` of `take` into reference row `row`.
+  void store(std::size_t row, const TakeFrames& take, std::size_t f);
+
+  std::size_t maxReferenceFrames_;
+  std::mt19937_64 sampler_;
   std::size_t frames_ = 0;
-  std::vector<float> inputs_;      ///< frames x kPaddedDim, normalised after finish()
+  std::size_t kept_ = 0;
+  std::vector<float> inputs_;      ///< kept x kPaddedDim, normalised after finish()
   std::vector<float> norms_;       ///< |row|^2 of each normalised row
-  std::vector<float> fingerQuats_; ///< frames x kFingerJointCount x 4
+  std::vector<float> fingerQuats_; ///< kept x kFingerJointCount x 4
   Normalisation normalisation_;
-  std::vector<glm::dquat> mean_;
+  std::vector<glm::dquat> firstPose_; ///< the hemisphere each joint's rotations are summed in
+  std::vector<glm::dquat> mean_;      ///< summed in add(), normalised by finish()
 };
 
 } // namespace twh

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
+#include <set>
 
 using namespace twh;
 
@@ -148,6 +149,41 @@ TEST_CASE("baselines: the nearest neighbour of a training frame is itself") {
     const float* q = frames->fingerQuats.data() + 4 * i;
     CHECK(nearest[i] == glm::dquat(q[0], q[1], q[2], q[3]));
   }
+}
+
+TEST_CASE("baselines: past the cap the nearest neighbour searches a seeded sample") {
+  auto frames = extractTakeFrames(demoMotion(), nullptr, "demo.bvh"); // 6 s: 60 frames
+  REQUIRE(frames.ok());
+  REQUIRE(frames->frames > 40);
+  FingerBaselines all, capped(20, 7), again(20, 7), other(20, 8);
+  for (FingerBaselines* b : {&all, &capped, &again, &other}) {
+    b->add(*frames);
+    b->finish();
+  }
+  CHECK(capped.frames() == frames->frames);
+  CHECK(capped.referenceFrames() == 20);
+  CHECK(all.referenceFrames() == frames->frames);
+  // The mean pose is over every training frame, sampled or not.
+  CHECK(capped.meanPose(1) == all.meanPose(1));
+  const auto sampled = capped.nearestNeighbour(*frames);
+  CHECK(sampled == again.nearestNeighbour(*frames));
+  CHECK(sampled != other.nearestNeighbour(*frames));
+  // Every answer is the fingers of one training frame, and at most 20 distinct ones occur.
+  std::set<std::size_t> answers;
+  for (std::size_t f = 0; f < frames->frames; ++f) {
+    bool found = false;
+    for (std::size_t t = 0; t < frames->frames && !found; ++t) {
+      found = true;
+      for (std::size_t j = 0; j < kFingerJointCount && found; ++j) {
+        const float* q = frames->fingerQuats.data() + 4 * (t * kFingerJointCount + j);
+        found = sampled[f * kFingerJointCount + j] == glm::dquat(q[0], q[1], q[2], q[3]);
+      }
+      if (found) answers.insert(t);
+    }
+    CHECK(found);
+  }
+  CHECK(answers.size() <= 20);
+  CHECK(answers.size() > 1);
 }
 
 TEST_CASE("baselines: the mean pose averages rotations whatever their sign") {
