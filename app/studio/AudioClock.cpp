@@ -2,17 +2,18 @@
 
 #include <QAudioSink>
 #include <QIODevice>
+#include <QObject>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 namespace twh::studio {
 
-/// Pull-mode source for QAudioSink: produces device frames from mono samples starting at a
-/// source position and advancing by rate * sourceRate / deviceRate per frame.
-class SampleFeeder final : public QIODevice {
+/// Makes device frames from mono samples starting at a source position and advancing by
+/// rate * sourceRate / deviceRate per frame.
+class SampleFeeder {
 public:
-  SampleFeeder(const QAudioFormat& format) : format_(format) {}
+  explicit SampleFeeder(const QAudioFormat& format) : format_(format) {}
 
   void reset(std::shared_ptr<const Audio> audio, double mediaSeconds, double rate) {
     audio_ = std::move(audio);
@@ -20,25 +21,21 @@ public:
     position_ = mediaSeconds * sourceRate;
     step_ = rate * double(sourceRate) / double(format_.sampleRate());
   }
-  bool isSequential() const override { return true; }
-  qint64 bytesAvailable() const override { return 1 << 16; }
 
-protected:
-  qint64 readData(char* data, qint64 maxSize) override {
-    const int frameBytes = format_.bytesPerFrame();
-    const qint64 frames = maxSize / frameBytes;
+  /// Appends `frames` device frames to `out`.
+  void append(QByteArray& out, qint64 frames) {
     const int channels = format_.channelCount();
     const int sampleBytes = format_.bytesPerSample();
-    char* out = data;
+    const qsizetype first = out.size();
+    out.resize(first + frames * format_.bytesPerFrame());
+    char* data = out.data() + first;
     for (qint64 f = 0; f < frames; ++f) {
       const float value = sampleAt(position_);
       position_ += step_;
-      for (int c = 0; c < channels; ++c, out += sampleBytes)
-        write(value, out);
+      for (int c = 0; c < channels; ++c, data += sampleBytes)
+        write(value, data);
     }
-    return frames * frameBytes;
   }
-  qint64 writeData(const char*, qint64) override { return -1; }
 
 private:
   float sampleAt(double position) const {
@@ -81,6 +78,11 @@ private:
 
 namespace {
 
+/// The device buffer asked for (PulseAudio grants about three quarters): room for the GUI
+/// thread to be late with the next top-up without the device running dry.
+constexpr qint64 kBufferMicroseconds = 100000;
+constexpr int kTopUpMilliseconds = 10;
+
 QAudioFormat outputFormat(const QAudioDevice& device) {
   QAudioFormat format = device.preferredFormat();
   if (format.sampleFormat() == QAudioFormat::Unknown) format.setSampleFormat(QAudioFormat::Float);
@@ -91,16 +93,20 @@ QAudioFormat outputFormat(const QAudioDevice& device) {
 
 } // namespace
 
-AudioClock::AudioClock(const QAudioDevice& device) : device_(device) {
-  const QAudioFormat format = outputFormat(device);
-  sink_ = std::make_unique<QAudioSink>(device, format);
-  sink_->setBufferSize(format.bytesForDuration(60000));
-  feeder_ = std::make_unique<SampleFeeder>(format);
-  feeder_->open(QIODevice::ReadOnly);
+AudioClock::AudioClock(const QAudioDevice& device)
+    : device_(device), format_(outputFormat(device)),
+      sink_(std::make_unique<QAudioSink>(device, format_)),
+      feeder_(std::make_unique<SampleFeeder>(format_)) {
+  topUpTimer_.setInterval(kTopUpMilliseconds);
+  topUpTimer_.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&topUpTimer_, &QTimer::timeout, &topUpTimer_, [this] { topUp(); });
+  QObject::connect(sink_.get(), &QAudioSink::stateChanged, sink_.get(), [this] {
+    if (output_ && sink_->error() == QAudio::UnderrunError) ++underruns_;
+  });
 }
 
 AudioClock::~AudioClock() {
-  sink_->stop();
+  stop();
 }
 
 void AudioClock::setAudio(std::shared_ptr<const Audio> audio) {
@@ -112,26 +118,55 @@ bool AudioClock::failed() const {
 }
 
 void AudioClock::start(double mediaSeconds, double rate) {
-  sink_->stop();
-  sink_->reset();
+  stop();
   feeder_->reset(audio_, mediaSeconds, rate);
+  // Qt keeps the size the server granted last time, a quarter less than asked: ask afresh.
+  sink_->setBufferSize(format_.bytesForDuration(kBufferMicroseconds));
+  // Push mode: Qt's pull mode hands over whole 20 ms periods only, so a buffer that is not a
+  // multiple of them never fills to the level at which PulseAudio starts playing.
+  output_ = sink_->start();
+  heard_ = {};
+  underruns_ = 0;
   wall_.start();
-  sink_->start(feeder_.get());
+  topUp();
+  topUpTimer_.start();
 }
 
 void AudioClock::stop() {
+  topUpTimer_.stop();
   sink_->stop();
+  output_ = nullptr;
+  pending_.clear();
   wall_.invalidate();
+}
+
+double AudioClock::wallSeconds() const {
+  return double(wall_.nsecsElapsed()) * 1e-9;
+}
+
+double AudioClock::deviceHeardSeconds() const {
+  const qint64 buffered = std::max<qint64>(sink_->bufferSize() - sink_->bytesFree(), 0);
+  const double heard =
+      double(sink_->processedUSecs()) * 1e-6 - double(format_.durationForBytes(buffered)) * 1e-6;
+  return std::max(heard, 0.0);
+}
+
+void AudioClock::topUp() {
+  if (!output_ || failed()) return;
+  // PulseAudio takes whole frames only.
+  const qint64 frameBytes = format_.bytesPerFrame();
+  const qint64 room = sink_->bytesFree() / frameBytes * frameBytes;
+  if (pending_.size() < room) feeder_->append(pending_, (room - pending_.size()) / frameBytes);
+  const qint64 written =
+      output_->write(pending_.constData(), std::min<qint64>(room, pending_.size()));
+  if (written > 0) pending_.remove(0, written);
+  heard_.addReading(wallSeconds(), deviceHeardSeconds());
 }
 
 double AudioClock::elapsedSeconds() const {
   if (!wall_.isValid()) return 0.0;
-  if (failed()) return double(wall_.nsecsElapsed()) * 1e-9;
-  const QAudioFormat format = sink_->format();
-  const qint64 buffered = std::max<qint64>(sink_->bufferSize() - sink_->bytesFree(), 0);
-  const double played =
-      double(sink_->processedUSecs()) * 1e-6 - double(format.durationForBytes(buffered)) * 1e-6;
-  return std::max(played, 0.0);
+  if (failed()) return wallSeconds();
+  return heard_.heardAt(wallSeconds());
 }
 
 std::unique_ptr<PlaybackClock> makePlaybackClock(const QList<QAudioDevice>& outputs,

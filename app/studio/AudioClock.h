@@ -1,14 +1,19 @@
 #pragma once
 
+#include "app/studio/HeardTimeFilter.h"
 #include "app/studio/PlaybackClock.h"
 #include "core/audio/Audio.h"
 
 #include <QAudioDevice>
+#include <QAudioFormat>
+#include <QByteArray>
 #include <QElapsedTimer>
 #include <QList>
+#include <QTimer>
 #include <memory>
 
 class QAudioSink;
+class QIODevice;
 
 namespace twh::studio {
 
@@ -17,9 +22,10 @@ class SampleFeeder;
 /// A clock that plays the take's mono audio through a Qt Multimedia output device
 /// (converted to the device's preferred rate, channel count and sample format by linear
 /// interpolation; played at the transport's rate, backwards too) and counts the seconds
-/// actually heard: samples handed to the device minus those still in its buffer. If the
-/// device fails to open or stops with an error it falls back to the wall clock, so time
-/// never freezes. Without audio it plays silence on the same clock.
+/// actually heard: samples handed to the device minus those still in its buffer, steadied by
+/// a HeardTimeFilter. It tops the device's buffer up itself every few milliseconds, on the
+/// thread it lives on. If the device fails to open or stops with an error it falls back to
+/// the wall clock, so time never freezes. Without audio it plays silence on the same clock.
 class AudioClock final : public PlaybackClock {
 public:
   explicit AudioClock(const QAudioDevice& device);
@@ -30,17 +36,32 @@ public:
   QString deviceName() const { return device_.description(); }
   /// True once the device refused to play; time then comes from the wall clock.
   bool failed() const;
+  /// How often the device ran dry since the last start (the GUI thread was late): the sound
+  /// stopped for a moment and the clock with it.
+  int underruns() const { return underruns_; }
 
   void start(double mediaSeconds, double rate) override;
   void stop() override;
   double elapsedSeconds() const override;
 
 private:
+  double wallSeconds() const;
+  /// The device's own count: handed over minus buffered (coarse, see HeardTimeFilter).
+  double deviceHeardSeconds() const;
+  /// Hands the device as many samples as its buffer has room for, then reads its count.
+  void topUp();
+
   QAudioDevice device_;
+  QAudioFormat format_;
   std::unique_ptr<QAudioSink> sink_;
+  QIODevice* output_ = nullptr; ///< the sink's, while playing
   std::unique_ptr<SampleFeeder> feeder_;
+  QByteArray pending_; ///< made but not yet taken by the device
   std::shared_ptr<const Audio> audio_;
   QElapsedTimer wall_;
+  QTimer topUpTimer_;
+  HeardTimeFilter heard_;
+  int underruns_ = 0;
 };
 
 /// The clock playback should use: an AudioClock on the default output when `outputs` is

@@ -22,6 +22,7 @@ add_library(twh_studio STATIC
   ClipExportJob.cpp
   FeatureCurveTrack.cpp
   FingerErrorTrack.cpp
+  HeardTimeFilter.cpp
   InspectorPanel.cpp
   JointPicking.cpp
   LoadedTake.cpp

@@ -21,3 +21,6 @@ twh_add_test(test_viewport_overlay XVFB SOURCES test_viewport_overlay.cpp
   LIBS twh_studio Qt6::Test)
 twh_add_test(test_export_clip XVFB SOURCES test_export_clip.cpp
   LIBS twh_studio Qt6::Test nlohmann_json::nlohmann_json)
+# The audio clock against a private PulseAudio server's null sink (scripts/install-deps
+# installs pulseaudio); no display needed.
+twh_add_test(test_audio_sync SOURCES test_audio_sync.cpp LIBS twh_studio)
