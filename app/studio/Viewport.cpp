@@ -72,7 +72,7 @@ void Viewport::setTake(std::shared_ptr<const LoadedTake> take) {
     }
   }
   poseCharacters(0);
-  camera_ = render::presetCamera(preset_, scene_, aspect());
+  camera_ = presetCamera();
   update();
 }
 
@@ -81,8 +81,7 @@ void Viewport::setFrame(std::int64_t frame) {
   frame = std::clamp<std::int64_t>(frame, 0, std::int64_t(take_->motion.frameCount) - 1);
   if (frame == frame_) return;
   poseCharacters(frame);
-  if (preset_ == render::CameraPreset::Follow)
-    camera_ = render::presetCamera(preset_, scene_, aspect());
+  if (preset_ == render::CameraPreset::Follow) camera_ = presetCamera();
   update();
 }
 
@@ -107,7 +106,9 @@ void Viewport::setGhosts(std::vector<ModelMotion> ghosts) {
 
 void Viewport::setComparePanes(std::vector<ModelMotion> panes) {
   if (panes.size() > 4) panes.resize(4);
+  const bool reframe = panes.empty() != compare_.empty();
   compare_ = std::move(panes);
+  if (reframe) camera_ = presetCamera();
   update();
 }
 
@@ -119,7 +120,7 @@ void Viewport::setAnnotationLabels(QStringList lines) {
 
 void Viewport::setPreset(render::CameraPreset preset) {
   preset_ = preset;
-  camera_ = render::presetCamera(preset_, scene_, aspect());
+  camera_ = presetCamera();
   update();
 }
 
@@ -128,8 +129,17 @@ void Viewport::setDrawMode(render::DrawMode mode) {
   update();
 }
 
-float Viewport::aspect() const {
-  return float(std::max(width(), 1)) / float(std::max(height(), 1));
+render::Camera Viewport::presetCamera() const {
+  if (compare_.empty())
+    return render::presetCamera(preset_, scene_,
+                                float(std::max(width(), 1)) / float(std::max(height(), 1)));
+  // Every pane shows the same person (the models change only the fingers), so one camera
+  // framed on the first pane's character, without the partner, serves all and keeps them in
+  // step.
+  const render::Pane pane = render::layoutPanes(render::Layout::Grid, width(), height()).front();
+  render::Scene framed = paneScene(scene_, compare_.front(), frame_);
+  framed.characters.resize(std::min<std::size_t>(framed.characters.size(), 1));
+  return render::presetCamera(preset_, framed, float(pane.width) / float(pane.height));
 }
 
 void Viewport::initializeGL() {
@@ -217,29 +227,38 @@ std::vector<render::Scene> Viewport::paneScenes() const {
 }
 
 void Viewport::hoverAt(QPoint at) {
-  QString name;
+  std::optional<SceneJoint> picked;
   const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
   const std::vector<render::Pane> panes = render::layoutPanes(layout, width(), height());
   const std::vector<render::Scene> scenes = paneScenes();
   for (std::size_t i = 0; take_ && i < std::min(panes.size(), scenes.size()); ++i) {
     const render::Pane& p = panes[i];
-    if (!QRect(p.x, p.y, p.width, p.height).contains(at) || scenes[i].characters.empty()) continue;
-    const auto joint = pickJoint(scenes[i].characters.front().pose, camera_, p.width, p.height,
-                                 glm::vec2(float(at.x() - p.x) + 0.5f, float(at.y() - p.y) + 0.5f));
-    if (joint) name = QString::fromStdString(take_->motion.skeleton.names.at(*joint));
+    if (!QRect(p.x, p.y, p.width, p.height).contains(at)) continue;
+    picked = pickSceneJoint(scenes[i], camera_, p.width, p.height,
+                            glm::vec2(float(at.x() - p.x) + 0.5f, float(at.y() - p.y) + 0.5f));
   }
-  if (name.isEmpty())
+  // The second character is the partner; it only exists when the take has one.
+  const Skeleton* skeleton = !picked                  ? nullptr
+                             : picked->character == 0 ? &take_->motion.skeleton
+                                                      : &take_->partner->skeleton;
+  const QString name =
+      skeleton ? QString::fromStdString(skeleton->names.at(picked->joint)) : QString();
+  const int character = picked ? int(picked->character) : -1;
+  const QString label = character == 1 ? tr("%1 (partner)").arg(name) : name;
+  if (label.isEmpty())
     QToolTip::hideText();
   else
-    QToolTip::showText(mapToGlobal(at), name, this);
-  if (name == hoveredJoint_) return;
+    QToolTip::showText(mapToGlobal(at), label, this);
+  if (name == hoveredJoint_ && character == hoveredCharacter_) return;
   hoveredJoint_ = name;
-  emit hoveredJointChanged(name);
+  hoveredCharacter_ = character;
+  emit hoveredJointChanged(label);
 }
 
 void Viewport::leaveEvent(QEvent*) {
   if (hoveredJoint_.isEmpty()) return;
   hoveredJoint_.clear();
+  hoveredCharacter_ = -1;
   emit hoveredJointChanged({});
 }
 

@@ -18,10 +18,11 @@ namespace twh::studio {
 /// The 3D view: the take's character at the current frame, drawn by the render library's
 /// SceneRenderer. Left drag orbits, right or middle drag pans, the wheel zooms; presets
 /// frame the character (front, side, top, hands, follow). Hovering names the joint under the
-/// cursor (within a few pixels) in a tooltip. Drawing follows the screen's device pixel
-/// ratio; labels are painted into the GL frame, so window grabs show them. GL objects are released
-/// when the widget's context goes away (a dock re-parented gets a new context) and made again on
-/// the next initializeGL. A failure to set up GL is shown in the view, never thrown.
+/// cursor (within a few pixels, of either participant) in a tooltip. Drawing follows the
+/// screen's device pixel ratio; labels are painted into the GL frame, so window grabs show
+/// them. GL objects are released when the widget's context goes away (a dock re-parented gets
+/// a new context) and made again on the next initializeGL. A failure to set up GL is shown in
+/// the view, never thrown.
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
 
@@ -39,23 +40,27 @@ public:
   /// Models' hands drawn as ghosts over the character (empty: none).
   void setGhosts(std::vector<ModelMotion> ghosts);
   /// Compare mode: one pane per motion in a 2x2 grid (at most four), each labelled, all
-  /// through the same camera at the same frame; empty goes back to the single view.
+  /// through the same camera at the same frame, framed for a pane on its one character (a
+  /// partner is left out of the framing); empty goes back to the single view, reframed.
   void setComparePanes(std::vector<ModelMotion> panes);
   const std::vector<ModelMotion>& comparePanes() const { return compare_; }
   /// Lines shown in the view's top right corner (the annotation labels under the
   /// playhead, one per tier); empty shows none.
   void setAnnotationLabels(QStringList lines);
   const QStringList& annotationLabels() const { return annotationLabels_; }
-  /// The joint under the mouse (empty: none), as last hovered.
+  /// The joint under the mouse (empty: none), as last hovered, of either participant.
   QString hoveredJoint() const { return hoveredJoint_; }
+  /// Whose joint that is: the index in scene().characters (1: the partner); -1 for none.
+  int hoveredCharacter() const { return hoveredCharacter_; }
   /// "renderer, version" of the view's OpenGL context, empty before it is made.
   QString glDescription() const { return glDescription_; }
   /// The GL set-up error, empty when drawing works.
   QString glError() const { return glError_; }
 
 signals:
-  /// The mouse moved onto another joint (empty: off every joint).
-  void hoveredJointChanged(const QString& name);
+  /// The mouse moved onto another joint: its name, marked "(partner)" for the partner's
+  /// (empty: off every joint).
+  void hoveredJointChanged(const QString& label);
 
 public slots:
   void setFrame(std::int64_t frame);
@@ -72,7 +77,8 @@ protected:
 
 private:
   void releaseGL();
-  float aspect() const;
+  /// The current preset's camera for the view, or in compare mode for one pane.
+  render::Camera presetCamera() const;
   /// The scenes of the panes at the current frame, one per pane.
   std::vector<render::Scene> paneScenes() const;
   /// Names the joint nearest widget point `at`, with a tooltip.
@@ -93,6 +99,7 @@ private:
   std::vector<ModelMotion> compare_;
   QStringList annotationLabels_;
   QString hoveredJoint_;
+  int hoveredCharacter_ = -1;
   QPoint lastMouse_;
   QString glError_;
   QString glDescription_;

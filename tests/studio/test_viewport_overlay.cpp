@@ -54,6 +54,37 @@ int labelTextPixels(MainWindow& window) {
   return count;
 }
 
+void moveMouse(Viewport& view, QPointF point) {
+  QMouseEvent move(QEvent::MouseMove, point, view.mapToGlobal(point), Qt::NoButton, Qt::NoButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(&view, &move);
+}
+
+std::size_t jointNamed(const std::vector<std::string>& names, const std::string& name) {
+  return std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+/// Hovers the head of `character` of the view's scene and checks that the joint named is that
+/// character's, on screen within the pick radius of the cursor.
+void checkHoverNamesHead(Viewport& view, std::size_t character,
+                         const std::vector<std::string>& names) {
+  const auto& pose = view.scene().characters.at(character).pose;
+  const std::size_t head = jointNamed(names, "b_head");
+  REQUIRE(head < names.size());
+  const glm::vec3 at =
+      view.camera().project(glm::vec3(pose[head].translation), view.width(), view.height());
+  moveMouse(view, QPointF(at.x, at.y));
+  // The head or a face joint as near to the cursor: within the pick radius.
+  const QString hovered = view.hoveredJoint();
+  REQUIRE_FALSE(hovered.isEmpty());
+  CHECK(view.hoveredCharacter() == int(character));
+  const std::size_t index = jointNamed(names, hovered.toStdString());
+  REQUIRE(index < names.size());
+  const glm::vec3 picked =
+      view.camera().project(glm::vec3(pose[index].translation), view.width(), view.height());
+  CHECK(std::hypot(picked.x - at.x, picked.y - at.y) <= kJointPickRadiusPixels + 1.0f);
+}
+
 } // namespace
 
 TEST_CASE("the label under the playhead shows in the 3D view and in window grabs",
@@ -95,31 +126,11 @@ TEST_CASE("hovering a joint in the 3D view names it", "[window][viewport]") {
   MainWindow& window = demo.window;
   Viewport& view = window.viewport();
   window.transport().seek(1.0);
-  const auto& pose = view.scene().characters.front().pose;
-  const auto& names = window.take()->motion.skeleton.names;
-  std::size_t head = 0;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == "b_head") head = i;
-  REQUIRE(names[head] == "b_head");
-  const glm::vec3 at =
-      view.camera().project(glm::vec3(pose[head].translation), view.width(), view.height());
-  const QPointF point(at.x, at.y);
+  checkHoverNamesHead(view, 0, window.take()->motion.skeleton.names);
 
-  QMouseEvent move(QEvent::MouseMove, point, view.mapToGlobal(point), Qt::NoButton, Qt::NoButton,
-                   Qt::NoModifier);
-  QApplication::sendEvent(&view, &move);
-  // The head or a face joint as near to the cursor: within the pick radius.
-  const QString hovered = view.hoveredJoint();
-  REQUIRE_FALSE(hovered.isEmpty());
-  const auto index = std::find(names.begin(), names.end(), hovered.toStdString()) - names.begin();
-  const glm::vec3 picked = view.camera().project(glm::vec3(pose[std::size_t(index)].translation),
-                                                 view.width(), view.height());
-  CHECK(std::hypot(picked.x - at.x, picked.y - at.y) <= kJointPickRadiusPixels + 1.0f);
-
-  QMouseEvent away(QEvent::MouseMove, QPointF(4, 4), view.mapToGlobal(QPointF(4, 4)), Qt::NoButton,
-                   Qt::NoButton, Qt::NoModifier);
-  QApplication::sendEvent(&view, &away);
+  moveMouse(view, QPointF(4, 4));
   CHECK(view.hoveredJoint().isEmpty());
+  CHECK(view.hoveredCharacter() == -1);
 }
 
 TEST_CASE("a dyadic take shows both participants facing each other", "[window][viewport]") {
@@ -149,7 +160,7 @@ TEST_CASE("a dyadic take shows both participants facing each other", "[window][v
   REQUIRE(window.take()->partner);
   CHECK(window.take()->files.name == "take1 (deep101)");
 
-  const Viewport& view = window.viewport();
+  Viewport& view = window.viewport();
   REQUIRE(view.scene().characters.size() == 2);
   CHECK(view.preset() == twh::render::CameraPreset::Side);
   auto hips = [&](std::size_t character) {
@@ -162,4 +173,13 @@ TEST_CASE("a dyadic take shows both participants facing each other", "[window][v
   window.transport().seek(2.0);
   CHECK(view.scene().characters[1].pose.at(1).translation != before.at(1).translation);
   CHECK(glm::distance(hips(0), hips(1)) > 100.0);
+
+  // Hovering names the joints of both participants, the partner's marked as such.
+  QString status;
+  QObject::connect(&view, &Viewport::hoveredJointChanged,
+                   [&](const QString& label) { status = label; });
+  checkHoverNamesHead(view, 0, window.take()->motion.skeleton.names);
+  CHECK_FALSE(status.contains("partner"));
+  checkHoverNamesHead(view, 1, window.take()->partner->skeleton.names);
+  CHECK(status == view.hoveredJoint() + " (partner)");
 }
