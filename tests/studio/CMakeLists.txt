@@ -1,7 +1,7 @@
 # tests for app/studio. The window tests need a display: each runs under its own Xvfb.
 twh_add_test(test_studio_logic
   SOURCES test_waveform_pyramid.cpp test_timeline_scale.cpp test_transport.cpp
-    test_timeline_view.cpp
+    test_timeline_view.cpp test_heard_time_filter.cpp
   LIBS twh_studio)
 twh_add_test(test_main_window XVFB SOURCES test_main_window.cpp LIBS twh_studio Qt6::Test)
 twh_add_test(test_models_panel XVFB SOURCES test_models_panel.cpp LIBS twh_studio Qt6::Test)
