@@ -11,7 +11,8 @@ namespace twh::studio {
 /// keeps the wall clock's pace and moves its offset to the device's mean offset over the last
 /// kWindowSeconds, at most kSlewRate seconds per second, so time never runs backwards and
 /// never drifts from the device. A reading kResyncSeconds away from the estimate (the device
-/// stalled, e.g. an underrun) starts it over from that reading. Before the device has played
+/// stalled, e.g. an underrun) starts it over from that reading: the one case where time
+/// steps back (by at most kResyncSeconds). Before the device has played
 /// anything the clock stands at 0.
 class HeardTimeFilter {
 public:
