@@ -145,10 +145,7 @@ double AudioClock::wallSeconds() const {
 }
 
 double AudioClock::deviceHeardSeconds() const {
-  const qint64 buffered = std::max<qint64>(sink_->bufferSize() - sink_->bytesFree(), 0);
-  const double heard =
-      double(sink_->processedUSecs()) * 1e-6 - double(format_.durationForBytes(buffered)) * 1e-6;
-  return std::max(heard, 0.0);
+  return double(sink_->processedUSecs()) * 1e-6;
 }
 
 void AudioClock::topUp() {

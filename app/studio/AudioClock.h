@@ -22,10 +22,12 @@ class SampleFeeder;
 /// A clock that plays the take's mono audio through a Qt Multimedia output device
 /// (converted to the device's preferred rate, channel count and sample format by linear
 /// interpolation; played at the transport's rate, backwards too) and counts the seconds
-/// actually heard: samples handed to the device minus those still in its buffer, steadied by
-/// a HeardTimeFilter. It tops the device's buffer up itself every few milliseconds, on the
-/// thread it lives on. If the device fails to open or stops with an error it falls back to
-/// the wall clock, so time never freezes. Without audio it plays silence on the same clock.
+/// actually heard: the device's playback time (QAudioSink::processedUSecs, which through
+/// PulseAudio is what the server has read minus its sink's latency: the sample being heard
+/// now), steadied by a HeardTimeFilter. It tops the device's buffer up itself every few
+/// milliseconds, on the thread it lives on. If the device fails to open or stops with an error it
+/// falls back to the wall clock, so time never freezes. Without audio it plays silence on the same
+/// clock.
 class AudioClock final : public PlaybackClock {
 public:
   explicit AudioClock(const QAudioDevice& device);
@@ -46,7 +48,9 @@ public:
 
 private:
   double wallSeconds() const;
-  /// The device's own count: handed over minus buffered (coarse, see HeardTimeFilter).
+  /// The device's own count of seconds heard (coarse, see HeardTimeFilter). Not minus the
+  /// bytes still buffered: they are already left out, and taking them off again put the
+  /// motion ~70 ms behind the sound (test_audio_sync records the sink to check).
   double deviceHeardSeconds() const;
   /// Hands the device as many samples as its buffer has room for, then reads its count.
   void topUp();

@@ -5,9 +5,11 @@
 namespace twh::studio {
 
 /// Turns an audio device's coarse count of the seconds heard into a steady clock. Through Qt
-/// Multimedia that count is "samples handed over minus those still buffered", and the buffer
-/// level is only learnt when the server asks for more: it lags, then jumps by a block (tens of
-/// milliseconds), so read as it is it would shake the motion by several frames. The filter
+/// Multimedia and PulseAudio that count is the server's read position minus its sink's
+/// latency, both learnt from timing reports that arrive now and then and carried forward
+/// with the wall clock in between: it steps at each report, and the latency Qt averages
+/// changes as the server's blocks come and go, so read as it is it would shake the motion.
+/// The filter
 /// keeps the wall clock's pace and moves its offset to the device's mean offset over the last
 /// kWindowSeconds, at most kSlewRate seconds per second, so time never runs backwards and
 /// never drifts from the device. A reading kResyncSeconds away from the estimate (the device
