@@ -5,8 +5,6 @@ set(TWH_SHADERS
   ${PROJECT_SOURCE_DIR}/resources/shaders/surface.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/floor.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag
-  ${PROJECT_SOURCE_DIR}/resources/shaders/shadow.vert
-  ${PROJECT_SOURCE_DIR}/resources/shaders/shadow.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.vert

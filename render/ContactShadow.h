@@ -2,13 +2,13 @@
 
 #include "core/Error.h"
 
+#include <array>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <memory>
 #include <optional>
 #include <vector>
 
-class QOpenGLShaderProgram;
 class QOpenGLExtraFunctions;
 
 namespace twh::render {
@@ -29,43 +29,59 @@ struct ShadowSquare {
   float halfSize = 1.0f;
 };
 
-/// The floor's contact shadow drawn once a frame into a small texture over the casters'
-/// footprint, so that the floor pays one texture fetch a pixel instead of a loop over
-/// every capsule (the cost of the floor on llvmpipe). Owns its GL objects: initialize()
-/// and release() with the same context current.
+/// The square over the casters' footprint, reaching as far as their shadows show.
+ShadowSquare shadowSquare(const ShadowCasters& casters);
+
+/// The contact shadow over `square` at resolution x resolution texels, row 0 at the
+/// square's -z edge, texel centres sampled: how open the sky is under the capsules (each
+/// seen from above, softer and fainter the higher it is, none from 90 cm up), as the
+/// factor that darkens the floor's sRGB colour (255 = no shadow). Each capsule touches only
+/// the texels within three sigma of it, where its shadow shows at 8 bits.
+std::vector<std::uint8_t> shadowTexels(const ShadowCasters& casters, const ShadowSquare& square,
+                                       int resolution);
+
+/// The floor's contact shadow in a small texture over the casters' footprint, so that the
+/// floor pays one texture fetch a pixel instead of a loop over every capsule. The texels
+/// are computed on the CPU (~0.2 ms): drawing them with OpenGL made llvmpipe wait, before
+/// the floor could sample them, for all the drawing queued before, the previous frame's
+/// included, which serialised the frames. Uploads go round kTextures textures, so that a
+/// new one never writes into a texture that frames still in flight sample (which would
+/// wait too). Owns its GL objects: initialize() and release() with the same context current.
 class ContactShadow {
 public:
   /// Texels along each side of the shadow texture: the shadow is soft (its Gaussian is
   /// at least 2 cm wide), so 64 over a footprint of about 2 m looks the same as 128.
   static constexpr int kResolution = 64;
-  /// Casters beyond this many are left out (shadow.frag's kMaxCapsules).
+  /// Casters beyond this many are left out.
   static constexpr int kMaxCapsules = 96;
+  /// Heights above the floor (cm) from which a capsule casts no shadow.
+  static constexpr float kNoShadowFromCentimetres = 90.0f;
+  /// Two frames in flight of a 2x2 grid, with a spare.
+  static constexpr std::size_t kTextures = 10;
 
   ContactShadow();
   ~ContactShadow();
   ContactShadow(const ContactShadow&) = delete;
   ContactShadow& operator=(const ContactShadow&) = delete;
 
-  /// Compiles the shader and creates the texture; the error carries the compiler's log.
+  /// Creates the textures.
   Result<Done> initialize(QOpenGLExtraFunctions& gl);
   /// Frees the GL objects; safe to call twice or before initialize().
   void release();
 
-  /// Draws the casters' shadow into the texture and returns the square it covers; the
-  /// framebuffer, viewport and scissor test bound before are restored. Casters equal to
-  /// the last ones keep the texture as it is (the panes of a grid showing one scene).
+  /// Puts the casters' shadow into the next texture and returns the square it covers.
+  /// Casters equal to the last ones keep the texture as it is (the panes of a grid showing
+  /// one scene).
   ShadowSquare update(const ShadowCasters& casters);
-  /// The GL name of the texture (one red channel: the factor of the floor's sRGB colour,
-  /// 1 where it is fully lit).
-  unsigned texture() const { return texture_; }
+  /// The GL name of the texture of the last update (one red channel: the factor of the
+  /// floor's sRGB colour, 1 where it is fully lit).
+  unsigned texture() const { return textures_[current_]; }
 
 private:
   QOpenGLExtraFunctions* gl_ = nullptr;
-  std::unique_ptr<QOpenGLShaderProgram> program_;
-  unsigned texture_ = 0;
-  unsigned framebuffer_ = 0;
-  unsigned emptyVao_ = 0;
-  std::optional<ShadowCasters> drawn_; ///< what the texture shows
+  std::array<unsigned, kTextures> textures_{};
+  std::size_t current_ = 0;
+  std::optional<ShadowCasters> drawn_; ///< what the current texture shows
   ShadowSquare drawnSquare_;
 };
 

@@ -16,7 +16,6 @@
 namespace twh::render {
 namespace {
 
-constexpr float kShadowReach = 90.0f; // shadow.frag: heights (cm) beyond which no shadow falls
 constexpr float kGhostAlpha = 0.55f;
 constexpr float kXrayAlpha = 0.30f;
 
@@ -178,9 +177,10 @@ ShadowCasters SceneRenderer::shadowCasters(const Scene& scene,
       if (int(casters.starts.size()) == ContactShadow::kMaxCapsules) break;
       const glm::mat4& skin = skins[c][std::size_t(capsule.bone)];
       const glm::vec3 a(skin * glm::vec4(capsule.a, 1.0f)), b(skin * glm::vec4(capsule.b, 1.0f));
-      // shadow.frag gives a capsule whose every point is kShadowReach or more above the
-      // floor no shadow at all (a factor of exactly 1): leave it out of the per-texel loop.
-      if (std::min(a.y, b.y) - capsule.radius - casters.floorHeight >= kShadowReach * casters.unit)
+      // A capsule whose every point is that high casts no shadow at all (a factor of
+      // exactly 1): leave it out of the per-texel loop.
+      if (std::min(a.y, b.y) - capsule.radius - casters.floorHeight >=
+          ContactShadow::kNoShadowFromCentimetres * casters.unit)
         continue;
       casters.starts.emplace_back(a, capsule.radius);
       casters.ends.emplace_back(b, 0.0f);

@@ -8,8 +8,6 @@ extern const char* const kSkinnedVert;
 extern const char* const kSurfaceFrag;
 extern const char* const kFloorVert;
 extern const char* const kFloorFrag;
-extern const char* const kShadowVert;
-extern const char* const kShadowFrag;
 extern const char* const kBackgroundVert;
 extern const char* const kBackgroundFrag;
 extern const char* const kFxaaVert;

@@ -1,6 +1,6 @@
 #version 330 core
 // The floor: a light grey plane with a metre grid, darkened by the soft contact shadow of
-// the shadow texture (drawn by shadow.frag over the square uShadowCentre.xz +-
+// the shadow texture (computed by render/ContactShadow over the square uShadowCentre.xz +-
 // uShadowHalfSize; no shadow outside it), and a fade into the background at its edge.
 // Colours are sRGB throughout: no per-pixel gamma.
 in vec3 vWorld;
