@@ -187,6 +187,7 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
   }
   mesh->skeleton_ = appendShapes(skeletonShapes(skeleton, mesh->bind_, mesh->frame_), false, hood,
                                  minDistance, vertices, indices);
+  mesh->measureSurfaceReach();
   return std::shared_ptr<const CharacterMesh>(std::move(mesh));
 }
 
@@ -267,7 +268,20 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
     capsule.b = glm::vec3(toModel * glm::dvec4(glm::dvec3(capsule.b), 1.0));
     capsule.radius *= float(1.0 / glm::length(glm::dvec3(toModel[0])));
   }
+  mesh->measureSurfaceReach();
   return std::shared_ptr<const CharacterMesh>(std::move(mesh));
+}
+
+void CharacterMesh::measureSurfaceReach() {
+  surfaceReach_.assign(jointCount(), 0.0f);
+  for (const SkinnedVertex& vertex : vertices_) {
+    const auto strongest = std::max_element(vertex.weights.begin(), vertex.weights.end());
+    const std::size_t joint = vertex.bones[std::size_t(strongest - vertex.weights.begin())];
+    // At the bind pose joint j's world transform is a translation to it, so its inverse
+    // bind takes a vertex to its offset from the joint.
+    const glm::dvec4 offset = inverseBind_[joint] * glm::dvec4(glm::dvec3(vertex.position), 1.0);
+    surfaceReach_[joint] = std::max(surfaceReach_[joint], float(glm::length(glm::dvec3(offset))));
+  }
 }
 
 bool CharacterMesh::skinMatrices(std::span<const Transform> pose, std::span<glm::mat4> out) const {

@@ -97,12 +97,17 @@ public:
   std::size_t jointCount() const { return inverseBind_.size(); }
   /// Bind-pose world position of each joint.
   const std::vector<glm::vec3>& bindJoints() const { return bind_.joints; }
+  /// For each joint, how far (scene units) from it the surface it carries most (the
+  /// vertices it weighs most) reaches at the bind pose; 0 for a joint that carries none.
+  const std::vector<float>& surfaceReach() const { return surfaceReach_; }
 
   /// Skin matrices for a pose of world transforms (jointCount() of each); `out` must hold
   /// jointCount() matrices. Returns false, writing nothing, when the sizes disagree.
   bool skinMatrices(std::span<const Transform> pose, std::span<glm::mat4> out) const;
 
 private:
+  void measureSurfaceReach();
+
   struct Level {
     IndexRange body, leftHand, rightHand;
   };
@@ -112,6 +117,7 @@ private:
   IndexRange skeleton_;
   std::vector<ShadowCapsule> shadowCapsules_;
   std::vector<glm::dmat4> inverseBind_;
+  std::vector<float> surfaceReach_;
   BindPositions bind_;
   BodyFrame frame_;
   Landmarks landmarks_;

@@ -18,13 +18,14 @@
 namespace twh::render {
 namespace {
 
-/// Scene units around a joint that the body's surface may reach (head top, fingertips,
-/// heels), in centimetres of a 172 cm adult.
-constexpr float kFleshReach = 25.0f;
+/// Margin on each joint's surface reach (CharacterMesh::surfaceReach, measured at the bind
+/// pose): blended skinning moves the surface a little off its joint's rigid path.
+constexpr float kReachMargin = 1.15f;
+constexpr float kReachSlackCentimetres = 2.0f;
 
 /// The part of a pane (OpenGL's convention, in the framebuffer) where the scene's
-/// characters may be: their joints projected through the camera with a margin of
-/// kFleshReach; the whole pane when a joint is near or behind the eye; empty with none.
+/// characters may be: each joint projected through the camera with the reach of the surface
+/// it carries; the whole pane when a joint is near or behind the eye; empty with none.
 FxaaPass::Region characterRegion(const Scene& scene, const Camera& camera, const Pane& pane,
                                  int height) {
   const FxaaPass::Region whole{pane.x, height - pane.y - pane.height, pane.width, pane.height};
@@ -34,9 +35,12 @@ FxaaPass::Region characterRegion(const Scene& scene, const Camera& camera, const
   float left = 1e30f, right = -1e30f, top = 1e30f, bottom = -1e30f;
   for (const SceneCharacter& character : scene.characters) {
     if (!character.mesh || character.pose.size() != character.mesh->jointCount()) continue;
-    const float reach = kFleshReach * character.mesh->frame().unit;
-    for (const Transform& joint : character.pose) {
-      const glm::vec3 p = camera.project(glm::vec3(joint.translation), pane.width, pane.height);
+    const std::vector<float>& surface = character.mesh->surfaceReach();
+    const float slack = kReachSlackCentimetres * character.mesh->frame().unit;
+    for (std::size_t j = 0; j < character.pose.size(); ++j) {
+      const float reach = surface[j] * kReachMargin + slack;
+      const glm::vec3 p =
+          camera.project(glm::vec3(character.pose[j].translation), pane.width, pane.height);
       if (p.z <= nearest + reach) return whole;
       const float radius = reach * focal / p.z + 2.0f;
       left = std::min(left, p.x - radius), right = std::max(right, p.x + radius);

@@ -223,13 +223,19 @@ void SceneRenderer::drawFloor(const Scene& scene, const ShadowCasters& casters,
   gl_->glBindTexture(GL_TEXTURE_2D, 0);
 }
 
+void SceneRenderer::clearDepth() {
+  if (!gl_) return;
+  gl_->glDisable(GL_SCISSOR_TEST);
+  gl_->glDepthMask(GL_TRUE);
+  gl_->glClear(GL_DEPTH_BUFFER_BIT);
+}
+
 void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewport& viewport) {
   if (!gl_) return;
   gl_->glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glEnable(GL_SCISSOR_TEST);
   gl_->glDepthMask(GL_TRUE);
-  gl_->glClear(GL_DEPTH_BUFFER_BIT);
 
   std::vector<std::vector<glm::mat4>> skins(scene.characters.size());
   for (std::size_t c = 0; c < scene.characters.size(); ++c) {

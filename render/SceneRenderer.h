@@ -38,8 +38,12 @@ public:
   void release();
   bool initialized() const { return gl_ != nullptr; }
 
-  /// Draws the scene through the camera into the viewport, clearing it first (scissored,
-  /// so the other panes of the framebuffer are left alone).
+  /// Clears the depth of the whole bound framebuffer: once before its panes are drawn.
+  /// (Clearing each pane's own part instead is a scissored clear, which Mesa draws as a
+  /// quad: on llvmpipe a pass over every pixel.)
+  void clearDepth();
+  /// Draws the scene through the camera into the viewport, which must not overlap one
+  /// drawn into since the last clearDepth(); pixels outside it are left alone.
   void draw(const Scene& scene, const Camera& camera, const Viewport& viewport);
 
 private:

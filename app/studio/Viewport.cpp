@@ -167,12 +167,14 @@ void Viewport::paintGL() {
   const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
   const std::vector<render::Pane> pixels = render::layoutPanes(layout, w, h);
   const std::vector<render::Scene> scenes = paneScenes();
-  if (renderer_->initialized())
+  if (renderer_->initialized()) {
+    renderer_->clearDepth();
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       const render::Pane& p = pixels[i];
       renderer_->draw(scenes[i], camera_,
                       render::Viewport{p.x, h - p.y - p.height, p.width, p.height});
     }
+  }
 
   // A paint device of its own rather than the widget: QWidget::grab() redirects a painter
   // opened on the widget into its pixmap, under the framebuffer image, so the labels would

@@ -196,3 +196,29 @@ TEST_CASE("an unknown skeleton still gets a body of tubes") {
   CHECK(mesh.value()->body().count > 0);
   CHECK(mesh.value()->skeleton().count > 0);
 }
+
+TEST_CASE("posed vertices stay within their strongest joint's surface reach and a margin") {
+  // The offscreen renderer smooths edges only within each joint's surface reach (times
+  // 1.15, plus 2 cm) of where the joint is: blended skinning must not carry a vertex past.
+  const auto mesh = demoMesh();
+  const std::vector<float>& reach = mesh->surfaceReach();
+  REQUIRE(reach.size() == mesh->jointCount());
+  const auto head = std::size_t(demo().skeleton.find("b_head"));
+  const auto wrist = std::size_t(demo().skeleton.find("b_r_wrist"));
+  CHECK(reach[head] > 8.0f);   // the skull around it
+  CHECK(reach[wrist] < 15.0f); // the palm, not the fingers
+  std::vector<glm::mat4> skins(mesh->jointCount());
+  for (std::size_t frame : {0, 60, 120, 179}) {
+    const std::vector<Transform> pose = worldPose(demo(), frame);
+    REQUIRE(mesh->skinMatrices(pose, skins));
+    float worstExcess = -1e30f;
+    for (const SkinnedVertex& v : mesh->vertices()) {
+      const auto strongest = std::max_element(v.weights.begin(), v.weights.end());
+      const std::size_t joint = v.bones[std::size_t(strongest - v.weights.begin())];
+      const float distance = glm::length(skin(v, skins) - glm::vec3(pose[joint].translation));
+      worstExcess = std::max(worstExcess, distance - (reach[joint] * 1.15f + 2.0f));
+    }
+    INFO("frame " << frame);
+    CHECK(worstExcess <= 0.0f);
+  }
+}
