@@ -18,6 +18,7 @@ add_library(twh_models STATIC
   ModelFile.cpp
   Synthesize.cpp
   Trainer.cpp
+  TrainingCheckpoint.cpp
   TorchModel.cpp
   TcnModel.cpp
   LstmModel.cpp

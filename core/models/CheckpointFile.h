@@ -19,7 +19,7 @@
 //               trainer's JSON object, "blobs": [{name, offset, bytes}], "data_bytes",
 //               "data_fnv1a" (FNV-1a 64 of the data, hex)}
 //   data        the blobs one after another (tensors as raw float32 little-endian)
-// What the state and the blobs mean is the trainer's business (Trainer.cpp).
+// What the state and the blobs mean is TrainingCheckpoint.cpp's business.
 
 namespace twh {
 

@@ -1,19 +1,17 @@
 #include "core/models/Trainer.h"
 
-#include "core/models/CheckpointFile.h"
 #include "core/models/Checksum.h"
 #include "core/models/DataParallel.h"
 #include "core/models/FingertipTraining.h"
+#include "core/models/TrainingCheckpoint.h"
 #include "core/synthesis/FeatureCache.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <sstream>
 
 namespace twh {
 
@@ -39,31 +37,6 @@ struct Window {
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-std::string randomText(const std::mt19937_64& random) {
-  std::ostringstream out;
-  out << random;
-  return out.str();
-}
-
-std::string_view floatBytes(const float* data, std::size_t count) {
-  return {reinterpret_cast<const char*>(data), count * sizeof(float)};
-}
-
-/// Where training stands: everything a checkpoint holds besides tensors.
-struct Position {
-  int epoch = 1;           ///< the epoch in progress (or next to start)
-  std::size_t batch = 0;   ///< batches of it done
-  std::size_t steps = 0;   ///< optimiser steps since the start
-  std::string epochRandom; ///< the shuffling generator at the start of `epoch`
-  double lossSum = 0.0, mseSum = 0.0;
-  std::size_t lossCount = 0;
-  Json trainLosses = Json::array(), trainMse = Json::array(), validationLosses = Json::array();
-  double best = std::numeric_limits<double>::infinity();
-  int bestEpoch = 0;
-  int warmupEpochs = 1;
-  double seconds = 0.0; ///< of training before this run
-};
 
 class Trainer {
 public:
@@ -94,10 +67,14 @@ private:
   }
   Json optionsJson() const;
   Json dataJson() const;
-  Result<Done> saveCheckpoint(const Position& position, FingerModel& model,
-                              const std::vector<std::vector<float>>& bestParameters);
-  Result<Done> resume(Position& position, FingerModel& model,
-                      std::vector<std::vector<float>>& bestParameters);
+  CheckpointIdentity identity() const { return {optionsJson(), dataJson()}; }
+  /// Saves the checkpoint (rank 0, when asked for), with the seconds trained so far.
+  Result<Done> saveCheckpoint(TrainingPosition position, FingerModel& model,
+                              const std::vector<std::vector<float>>& bestParameters) const {
+    if (options_.checkpoint.empty() || rank_ != 0) return Done{};
+    position.seconds += secondsSince(started_);
+    return saveTrainingCheckpoint(options_.checkpoint, identity(), position, model, bestParameters);
+  }
   Result<Done> communicate(Result<Done> done) {
     if (!done && !commError_) commError_ = done.error();
     return done;
@@ -288,149 +265,6 @@ Json Trainer::dataJson() const {
           {"normalisation_fnv1a", checksumHex(hash)}};
 }
 
-Result<Done> Trainer::saveCheckpoint(const Position& position, FingerModel& model,
-                                     const std::vector<std::vector<float>>& bestParameters) {
-  if (options_.checkpoint.empty() || rank_ != 0) return Done{};
-  const OptimizerState optimizer = model.optimizerState();
-  const std::vector<ParameterView> params = model.parameters();
-  Json state;
-  state["options"] = optionsJson();
-  state["data"] = dataJson();
-  state["epoch"] = position.epoch;
-  state["batch"] = position.batch;
-  state["steps"] = position.steps;
-  state["epoch_random"] = position.epochRandom;
-  state["loss_sum"] = position.lossSum;
-  state["mse_sum"] = position.mseSum;
-  state["loss_count"] = position.lossCount;
-  state["train_loss"] = position.trainLosses;
-  state["train_mse"] = position.trainMse;
-  state["validation_loss"] = position.validationLosses;
-  state["best_epoch"] = position.bestEpoch;
-  state["best_validation_loss"] = position.bestEpoch ? position.best : 0.0;
-  state["kl_warmup_epochs"] = position.warmupEpochs;
-  state["seconds"] = position.seconds + secondsSince(started_);
-  Json adamSteps = Json::array();
-  std::vector<CheckpointBlob> blobs{{"random", optimizer.random}};
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    blobs.push_back({"parameter/" + params[i].name, floatBytes(params[i].data, params[i].count)});
-    if (!bestParameters.empty())
-      blobs.push_back({"best/" + params[i].name,
-                       floatBytes(bestParameters[i].data(), bestParameters[i].size())});
-    if (!optimizer.adam.empty()) {
-      const AdamMoments& m = optimizer.adam[i];
-      adamSteps.push_back(m.step);
-      blobs.push_back({"adam_avg/" + params[i].name, floatBytes(m.expAvg.data(), m.expAvg.size())});
-      blobs.push_back(
-          {"adam_sq/" + params[i].name, floatBytes(m.expAvgSq.data(), m.expAvgSq.size())});
-    }
-  }
-  state["adam_steps"] = adamSteps;
-  return writeCheckpointFile(options_.checkpoint, state.dump(), blobs);
-}
-
-/// The first entry where two take lists differ, for the refusal message.
-std::string firstDifference(const Json& saved, const Json& now) {
-  for (std::size_t i = 0; i < std::max(saved.size(), now.size()); ++i) {
-    const auto show = [](const Json& list, std::size_t k) {
-      return k < list.size() ? list[k][0].get<std::string>() + " (" +
-                                   std::to_string(list[k][1].get<std::size_t>()) + " frames)"
-                             : std::string("nothing");
-    };
-    if (i >= saved.size() || i >= now.size() || saved[i] != now[i])
-      return "take " + std::to_string(i + 1) + " is " + show(saved, i) + " in the checkpoint, " +
-             show(now, i) + " now";
-  }
-  return "";
-}
-
-Result<Done> Trainer::resume(Position& position, FingerModel& model,
-                             std::vector<std::vector<float>>& bestParameters) {
-  const std::string file = options_.checkpoint.string();
-  auto contents = readCheckpointFile(options_.checkpoint);
-  if (!contents) return contents.error();
-  const auto refuse = [&](const std::string& why) -> Result<Done> {
-    return Error{file, 0, "cannot resume: " + why};
-  };
-  try {
-    const Json state = Json::parse(contents->stateJson);
-    const Json options = optionsJson();
-    for (const auto& [key, value] : options.items())
-      if (state.at("options").value(key, Json()) != value)
-        return refuse("the checkpoint was made with " + key + " " +
-                      state.at("options").value(key, Json()).dump() + ", this run has " +
-                      value.dump());
-    const Json data = dataJson();
-    for (const char* part : {"train", "validation"})
-      if (state.at("data").at(part) != data[part])
-        return refuse(std::string("the data differ: ") + part + " " +
-                      firstDifference(state.at("data").at(part), data[part]));
-    if (state.at("data").at("normalisation_fnv1a") != data["normalisation_fnv1a"])
-      return refuse("the data differ: the takes' features give another normalisation");
-    position.epoch = state.at("epoch").get<int>();
-    if (position.epoch - 1 > options_.epochs)
-      return refuse(std::to_string(position.epoch - 1) + " epochs are done, --epochs " +
-                    std::to_string(options_.epochs) + " asks for fewer");
-    position.batch = state.at("batch").get<std::size_t>();
-    position.steps = state.at("steps").get<std::size_t>();
-    position.epochRandom = state.at("epoch_random").get<std::string>();
-    position.lossSum = state.at("loss_sum").get<double>();
-    position.mseSum = state.at("mse_sum").get<double>();
-    position.lossCount = state.at("loss_count").get<std::size_t>();
-    position.trainLosses = state.at("train_loss");
-    position.trainMse = state.at("train_mse");
-    position.validationLosses = state.at("validation_loss");
-    position.bestEpoch = state.at("best_epoch").get<int>();
-    if (position.bestEpoch) position.best = state.at("best_validation_loss").get<double>();
-    position.warmupEpochs = state.at("kl_warmup_epochs").get<int>();
-    position.seconds = state.at("seconds").get<double>();
-    std::istringstream randomState(position.epochRandom);
-    randomState >> random_;
-    if (!randomState) return refuse("the shuffling generator state is damaged");
-
-    const std::vector<ParameterView> params = model.parameters();
-    const Json& adamSteps = state.at("adam_steps");
-    if (!adamSteps.empty() && adamSteps.size() != params.size())
-      return refuse("Adam state for " + std::to_string(adamSteps.size()) + " of " +
-                    std::to_string(params.size()) + " parameters");
-    OptimizerState optimizer;
-    optimizer.random = std::string(contents->blob("random").value_or(""));
-    const auto floats = [&](const std::string& name, std::size_t count,
-                            float* out) -> std::optional<std::string> {
-      const auto bytes = contents->blob(name);
-      if (!bytes) return "it has no " + name;
-      if (bytes->size() != count * sizeof(float)) return name + " has the wrong size";
-      std::memcpy(out, bytes->data(), bytes->size());
-      return std::nullopt;
-    };
-    if (position.bestEpoch) bestParameters.assign(params.size(), {});
-    for (std::size_t i = 0; i < params.size(); ++i) {
-      const ParameterView& p = params[i];
-      if (auto problem = floats("parameter/" + p.name, p.count, p.data)) return refuse(*problem);
-      if (position.bestEpoch) {
-        bestParameters[i].resize(p.count);
-        if (auto problem = floats("best/" + p.name, p.count, bestParameters[i].data()))
-          return refuse(*problem);
-      }
-      if (!adamSteps.empty()) {
-        AdamMoments m;
-        m.step = adamSteps[i].get<std::int64_t>();
-        m.expAvg.resize(p.count);
-        m.expAvgSq.resize(p.count);
-        if (auto problem = floats("adam_avg/" + p.name, p.count, m.expAvg.data()))
-          return refuse(*problem);
-        if (auto problem = floats("adam_sq/" + p.name, p.count, m.expAvgSq.data()))
-          return refuse(*problem);
-        optimizer.adam.push_back(std::move(m));
-      }
-    }
-    if (auto problem = model.restoreOptimizerState(optimizer)) return refuse(*problem);
-  } catch (const Json::exception& error) {
-    return refuse(std::string("the checkpoint state is incomplete (") + error.what() + ")");
-  }
-  return Done{};
-}
-
 Result<FingerSynthesizer> Trainer::run() {
   started_ = Clock::now();
   const auto started = started_;
@@ -453,12 +287,15 @@ Result<FingerSynthesizer> Trainer::run() {
     batchesPerEpoch += frameCount_[t] / steps;
   batchesPerEpoch = std::max<std::size_t>(1, (batchesPerEpoch + batchSize - 1) / batchSize);
 
-  Position position;
+  TrainingPosition position;
   position.warmupEpochs = std::max(1, options_.epochs / 2);
   position.epochRandom = randomText(random_);
   std::vector<std::vector<float>> bestParameters;
   if (options_.resume) {
-    if (auto done = resume(position, model, bestParameters); !done) return done.error();
+    if (auto done = resumeTrainingCheckpoint(options_.checkpoint, identity(), options_.epochs,
+                                             position, random_, model, bestParameters);
+        !done)
+      return done.error();
     note("resuming at epoch " + std::to_string(position.epoch) + ", batch " +
          std::to_string(position.batch) + ", step " + std::to_string(position.steps));
   }
