@@ -9,6 +9,7 @@ set(TWH_SHADERS
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.frag
+  ${PROJECT_SOURCE_DIR}/resources/shaders/shadow.frag
 )
 set(TWH_SHADER_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
 add_custom_command(
@@ -20,6 +21,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(twh_render STATIC
+  Backdrop.cpp
   BodyParts.cpp
   BodyShapes.cpp
   Camera.cpp
@@ -36,6 +38,7 @@ add_library(twh_render STATIC
   PaneOverlay.cpp
   SceneRenderer.cpp
   SegmentShape.cpp
+  ShaderProgram.cpp
   ${TWH_SHADER_SOURCE}
 )
 target_include_directories(twh_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -32,6 +32,8 @@ struct Camera {
   /// Where a world point lands in an image of width x height pixels (x right, y down,
   /// pixel centres at .5); z is the clip-space w (negative behind the camera).
   glm::vec3 project(glm::vec3 world, int width, int height) const;
+
+  bool operator==(const Camera&) const = default;
 };
 
 } // namespace twh::render

@@ -1,5 +1,6 @@
 #include "render/FxaaPass.h"
 
+#include "render/ShaderProgram.h"
 #include "render/ShaderSources.h"
 
 #include <QOpenGLExtraFunctions>
@@ -11,14 +12,10 @@ FxaaPass::FxaaPass() = default;
 FxaaPass::~FxaaPass() = default;
 
 Result<Done> FxaaPass::initialize(QOpenGLExtraFunctions& gl) {
-  auto program = std::make_unique<QOpenGLShaderProgram>();
-  if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaders::kFxaaVert) ||
-      !program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaders::kFxaaFrag) ||
-      !program->link())
-    return Error{"fxaa.vert + fxaa.frag", 0,
-                 "shader program failed: " + program->log().toStdString()};
+  auto program = buildProgram("fxaa.vert + fxaa.frag", shaders::kFxaaVert, shaders::kFxaaFrag);
+  if (!program) return program.error();
   gl_ = &gl;
-  program_ = std::move(program);
+  program_ = std::move(program.value());
   gl_->glGenVertexArrays(1, &emptyVao_);
   return Done{};
 }

@@ -108,6 +108,14 @@ std::string OffscreenRenderer::description() const {
   return description_;
 }
 
+std::uint64_t OffscreenRenderer::backdropCopies() const {
+  return renderer_->backdrop().copies();
+}
+
+std::uint64_t OffscreenRenderer::backdropBuilds() const {
+  return renderer_->backdrop().builds();
+}
+
 Result<Done> OffscreenRenderer::ensureFramebuffers(Targets& targets, int width, int height) {
   const QSize size(width, height);
   if (targets.resolved && targets.resolved->size() == size) return Done{};
@@ -182,16 +190,19 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout lay
   target->bind();
   auto* gl = context_->extraFunctions();
   gl->glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
-  gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl->glClear(GL_COLOR_BUFFER_BIT); // the depth: by drawFrame
   Submitted frame;
   frame.targets = slot;
   frame.panes = layoutPanes(layout, width, height);
   frame.width = width, frame.height = height;
+  std::vector<PaneDraw> panes;
   for (std::size_t i = 0; i < frame.panes.size(); ++i) {
     const Pane& pane = frame.panes[i];
-    renderer_->draw(scenes[scenes.size() == 1 ? 0 : i], views[i].camera,
-                    {pane.x, height - pane.y - pane.height, pane.width, pane.height});
+    panes.push_back({&scenes[scenes.size() == 1 ? 0 : i],
+                     views[i].camera,
+                     {pane.x, height - pane.y - pane.height, pane.width, pane.height}});
   }
+  renderer_->drawFrame(panes);
   if (targets.multisampled)
     QOpenGLFramebufferObject::blitFramebuffer(targets.resolved.get(), targets.multisampled.get());
   if (fxaa_) {

@@ -60,6 +60,9 @@ public:
 
   /// "vendor, renderer, version" of the context, for reports.
   std::string description() const;
+  /// Frames whose backdrop was a copy of a kept image, and such images built (Backdrop).
+  std::uint64_t backdropCopies() const;
+  std::uint64_t backdropBuilds() const;
 
 private:
   /// The framebuffers of one frame in flight.

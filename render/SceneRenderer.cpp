@@ -1,6 +1,7 @@
 #include "render/SceneRenderer.h"
 
 #include "render/ContactShadow.h"
+#include "render/ShaderProgram.h"
 #include "render/ShaderSources.h"
 
 #include <QOpenGLContext>
@@ -21,15 +22,6 @@ constexpr float kXrayAlpha = 0.30f;
 
 glm::vec3 linear(glm::vec3 srgb) {
   return glm::pow(glm::clamp(srgb, 0.0f, 1.0f), glm::vec3(2.2f));
-}
-
-Result<std::unique_ptr<QOpenGLShaderProgram>> buildProgram(const char* name, const char* vertex,
-                                                           const char* fragment) {
-  auto program = std::make_unique<QOpenGLShaderProgram>();
-  if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) ||
-      !program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) || !program->link())
-    return Error{name, 0, "shader program failed: " + program->log().toStdString()};
-  return program;
 }
 
 bool drawable(const SceneCharacter& character) {
@@ -75,18 +67,16 @@ Result<Done> SceneRenderer::initialize() {
   auto surface =
       buildProgram("skinned.vert + surface.frag", shaders::kSkinnedVert, shaders::kSurfaceFrag);
   if (!surface) return surface.error();
-  auto floor = buildProgram("floor.vert + floor.frag", shaders::kFloorVert, shaders::kFloorFrag);
-  if (!floor) return floor.error();
-  auto background = buildProgram("background.vert + background.frag", shaders::kBackgroundVert,
-                                 shaders::kBackgroundFrag);
-  if (!background) return background.error();
+  auto shadowProgram =
+      buildProgram("floor.vert + shadow.frag", shaders::kFloorVert, shaders::kShadowFrag);
+  if (!shadowProgram) return shadowProgram.error();
   auto shadow = std::make_unique<ContactShadow>();
   if (auto ready = shadow->initialize(*context->extraFunctions()); !ready) return ready.error();
+  if (auto ready = backdrop_.initialize(*context->extraFunctions()); !ready) return ready.error();
   gl_ = context->extraFunctions();
   shadow_ = std::move(shadow);
   surface_ = std::move(surface.value());
-  floor_ = std::move(floor.value());
-  background_ = std::move(background.value());
+  shadowProgram_ = std::move(shadowProgram.value());
   const unsigned block = gl_->glGetUniformBlockIndex(surface_->programId(), "Bones");
   gl_->glUniformBlockBinding(surface_->programId(), block, 0);
   gl_->glGenBuffers(1, &bonesBuffer_);
@@ -111,9 +101,9 @@ void SceneRenderer::release() {
   bonesBuffer_ = emptyVao_ = 0;
   shadow_->release();
   shadow_.reset();
+  backdrop_.release();
   surface_.reset();
-  floor_.reset();
-  background_.reset();
+  shadowProgram_.reset();
   gl_ = nullptr;
 }
 
@@ -189,33 +179,17 @@ ShadowCasters SceneRenderer::shadowCasters(const Scene& scene,
   return casters;
 }
 
-void SceneRenderer::drawFloor(const Scene& scene, const ShadowCasters& casters,
-                              const ShadowSquare& shadow, const glm::mat4& viewProjection) {
-  glm::vec3 centre{0.0f};
-  int count = 0;
-  for (const SceneCharacter& character : scene.characters) {
-    if (!drawable(character)) continue;
-    centre += glm::vec3(character.pose[std::size_t(character.mesh->landmarks().hips)].translation);
-    ++count;
-  }
-  if (count) centre /= float(count);
-  centre.y = casters.floorHeight;
-  floor_->bind();
-  floor_->setUniformValue("uViewProjection",
-                          QMatrix4x4(glm::value_ptr(glm::transpose(viewProjection))));
-  floor_->setUniformValue("uCentre", centre.x, centre.y, centre.z);
-  floor_->setUniformValue("uHalfSize", 450.0f * casters.unit);
-  floor_->setUniformValue("uUnit", casters.unit);
-  floor_->setUniformValue("uShadowCentre", shadow.centre.x, shadow.centre.y, shadow.centre.z);
-  floor_->setUniformValue("uShadowHalfSize", shadow.halfSize);
-  floor_->setUniformValue("uShadow", 0);
-  const glm::vec3 floorColour{0.78f, 0.78f, 0.77f}, lineColour{0.60f, 0.61f, 0.62f}; // sRGB
-  floor_->setUniformValue("uFloorColour", floorColour.x, floorColour.y, floorColour.z);
-  floor_->setUniformValue("uLineColour", lineColour.x, lineColour.y, lineColour.z);
+void SceneRenderer::drawShadow(const ShadowSquare& shadow, const glm::mat4& viewProjection) {
+  shadowProgram_->bind();
+  shadowProgram_->setUniformValue("uViewProjection",
+                                  QMatrix4x4(glm::value_ptr(glm::transpose(viewProjection))));
+  shadowProgram_->setUniformValue("uCentre", shadow.centre.x, shadow.centre.y, shadow.centre.z);
+  shadowProgram_->setUniformValue("uHalfSize", shadow.halfSize);
+  shadowProgram_->setUniformValue("uShadow", 0);
   gl_->glActiveTexture(GL_TEXTURE0);
   gl_->glBindTexture(GL_TEXTURE_2D, shadow_->texture());
   gl_->glEnable(GL_BLEND);
-  gl_->glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl_->glBlendFuncSeparate(GL_DST_COLOR, GL_ZERO, GL_ZERO, GL_ONE);
   gl_->glDisable(GL_CULL_FACE);
   gl_->glBindVertexArray(emptyVao_);
   gl_->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
@@ -223,15 +197,31 @@ void SceneRenderer::drawFloor(const Scene& scene, const ShadowCasters& casters,
   gl_->glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void SceneRenderer::clearDepth() {
+void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
   if (!gl_) return;
+  // One clear of the whole framebuffer: clearing each pane's own part instead is a
+  // scissored clear, which Mesa draws as a quad (on llvmpipe a pass over every pixel).
   gl_->glDisable(GL_SCISSOR_TEST);
   gl_->glDepthMask(GL_TRUE);
   gl_->glClear(GL_DEPTH_BUFFER_BIT);
+  std::vector<BackdropPane> backdrops;
+  for (const PaneDraw& pane : panes) {
+    const Scene& scene = *pane.scene;
+    const auto first = std::find_if(scene.characters.begin(), scene.characters.end(), drawable);
+    const BodyFrame frame = first == scene.characters.end() ? BodyFrame{} : first->mesh->frame();
+    // The floor lies under what the camera looks at, so that it stays still with the camera.
+    backdrops.push_back(
+        {{pane.viewport.width, pane.viewport.height, pane.camera, scene.floor,
+          glm::vec3(pane.camera.target.x, frame.floor, pane.camera.target.z), frame.unit},
+         pane.viewport.x,
+         pane.viewport.y});
+  }
+  backdrop_.draw(backdrops);
+  for (const PaneDraw& pane : panes)
+    drawPane(*pane.scene, pane.camera, pane.viewport);
 }
 
-void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewport& viewport) {
-  if (!gl_) return;
+void SceneRenderer::drawPane(const Scene& scene, const Camera& camera, const Viewport& viewport) {
   gl_->glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glEnable(GL_SCISSOR_TEST);
@@ -247,18 +237,11 @@ void SceneRenderer::draw(const Scene& scene, const Camera& camera, const Viewpor
   const ShadowCasters casters = shadowCasters(scene, skins);
   const ShadowSquare shadow = scene.floor ? shadow_->update(casters) : ShadowSquare{};
 
-  gl_->glDisable(GL_DEPTH_TEST);
-  background_->bind();
-  background_->setUniformValue("uTop", 0.86f, 0.87f, 0.89f);
-  background_->setUniformValue("uBottom", 0.64f, 0.65f, 0.67f);
-  gl_->glBindVertexArray(emptyVao_);
-  gl_->glDrawArrays(GL_TRIANGLES, 0, 3);
-  gl_->glEnable(GL_DEPTH_TEST);
-  gl_->glDepthFunc(GL_LEQUAL);
-
   const glm::mat4 viewProjection =
       camera.projection(float(viewport.width) / float(viewport.height)) * camera.view();
-  if (scene.floor) drawFloor(scene, casters, shadow, viewProjection);
+  if (scene.floor && !casters.starts.empty()) drawShadow(shadow, viewProjection);
+  gl_->glEnable(GL_DEPTH_TEST);
+  gl_->glDepthFunc(GL_LEQUAL);
 
   // Lights follow the camera so that any view shows the form: key from above left of the
   // eye, fill from the right.

@@ -1,10 +1,12 @@
 #pragma once
 
 #include "core/Error.h"
+#include "render/Backdrop.h"
 #include "render/ContactShadow.h"
 #include "render/Scene.h"
 
 #include <memory>
+#include <span>
 #include <vector>
 
 class QOpenGLShaderProgram;
@@ -20,11 +22,19 @@ struct Viewport {
   int height = 1;
 };
 
+/// One pane of a frame: a scene seen through a camera in a viewport.
+struct PaneDraw {
+  const Scene* scene = nullptr;
+  Camera camera;
+  Viewport viewport;
+};
+
 /// Draws scenes into whatever framebuffer is bound in the current OpenGL 3.3 core context
-/// (a widget's or an offscreen one): background, floor with contact shadows, characters
-/// skinned on the GPU, ghost hands. Owns the GL objects it creates: call initialize() and
-/// release() with the same context current (release before that context is destroyed).
-/// Character meshes are uploaded on first sight and kept while the scene's mesh lives.
+/// (a widget's or an offscreen one): background and floor (Backdrop, kept while the camera
+/// stays still), contact shadows, characters skinned on the GPU, ghost hands. Owns the GL objects
+/// it creates: call initialize() and release() with the same context current (release before that
+/// context is destroyed). Character meshes are uploaded on first sight and kept while the scene's
+/// mesh lives.
 class SceneRenderer {
 public:
   SceneRenderer();
@@ -38,27 +48,28 @@ public:
   void release();
   bool initialized() const { return gl_ != nullptr; }
 
-  /// Clears the depth of the whole bound framebuffer: once before its panes are drawn.
-  /// (Clearing each pane's own part instead is a scissored clear, which Mesa draws as a
-  /// quad: on llvmpipe a pass over every pixel.)
-  void clearDepth();
-  /// Draws the scene through the camera into the viewport, which must not overlap one
-  /// drawn into since the last clearDepth(); pixels outside it are left alone.
-  void draw(const Scene& scene, const Camera& camera, const Viewport& viewport);
+  /// Draws a frame into the bound framebuffer: clears its depth, draws every pane's
+  /// backdrop, then each pane's scene through its camera. Panes must not overlap; pixels
+  /// outside the rectangle around them are left alone, those between them get the clear
+  /// colour.
+  void drawFrame(std::span<const PaneDraw> panes);
+
+  const Backdrop& backdrop() const { return backdrop_; }
 
 private:
   struct GpuMesh;
   GpuMesh* upload(const std::shared_ptr<const CharacterMesh>& mesh);
   static ShadowCasters shadowCasters(const Scene& scene,
                                      const std::vector<std::vector<glm::mat4>>& skins);
-  void drawFloor(const Scene& scene, const ShadowCasters& casters, const ShadowSquare& shadow,
-                 const glm::mat4& viewProjection);
+  void drawShadow(const ShadowSquare& shadow, const glm::mat4& viewProjection);
+  /// Everything of the pane over its backdrop: shadow, characters, ghosts.
+  void drawPane(const Scene& scene, const Camera& camera, const Viewport& viewport);
 
   QOpenGLExtraFunctions* gl_ = nullptr;
   std::unique_ptr<QOpenGLShaderProgram> surface_;
-  std::unique_ptr<QOpenGLShaderProgram> floor_;
-  std::unique_ptr<QOpenGLShaderProgram> background_;
+  std::unique_ptr<QOpenGLShaderProgram> shadowProgram_;
   std::unique_ptr<ContactShadow> shadow_;
+  Backdrop backdrop_;
   unsigned bonesBuffer_ = 0;
   unsigned emptyVao_ = 0;
   std::vector<std::unique_ptr<GpuMesh>> meshes_;

@@ -18,11 +18,19 @@ constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 constexpr int kWarmUpFrames = 5;
 
+/// Poses the framing of still cameras is taken from, spread over the frames (as export).
+constexpr std::size_t kFramingPoses = 24;
+
+/// Still: each pane's preset framed once over all the frames, as export does and as a view
+/// whose camera the user leaves alone. Moving: framed on every frame's pose, so that the
+/// camera moves every frame, as while orbiting or with the follow camera.
+enum class Cameras { Still, Moving };
+
 /// Renders `frames` consecutive frames of the take in the layout (poses, cameras, drawing
 /// and reading the pixels back into a QImage, as export does) and returns frames per
 /// second, or nullopt after printing the renderer's error.
 std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::Layout layout,
-                                 const Motion& motion, const Motion& ghost,
+                                 Cameras cameras, const Motion& motion, const Motion& ghost,
                                  std::shared_ptr<const render::CharacterMesh> mesh,
                                  std::size_t frames) {
   std::vector<render::CameraPreset> presets{render::CameraPreset::Front};
@@ -34,6 +42,20 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
   scene.characters.push_back({std::move(mesh), {}, render::kBodyColours[0], {}});
   scene.characters.front().ghosts.push_back({{}, render::kGhostColours[0], "seed 2"});
   std::vector<render::SceneView> views(presets.size());
+  auto frameViews = [&](const render::Scene& framing) {
+    for (std::size_t p = 0; p < presets.size(); ++p)
+      views[p] = {
+          render::presetCamera(presets[p], framing, float(panes[p].width) / float(panes[p].height)),
+          std::string(render::cameraPresetName(presets[p]))};
+  };
+  if (cameras == Cameras::Still) {
+    render::Scene framing;
+    const std::size_t total = frames + kWarmUpFrames;
+    for (std::size_t i = 0; i < total; i += std::max<std::size_t>(1, total / kFramingPoses))
+      framing.characters.push_back(
+          {scene.characters.front().mesh, worldPose(motion, i % motion.frameCount), {}, {}});
+    frameViews(framing);
+  }
   std::uint64_t checksum = 0;
   auto collect = [&] {
     auto image = renderer.collect();
@@ -51,10 +73,7 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
     const std::size_t frame = i % motion.frameCount;
     scene.characters.front().pose = worldPose(motion, frame);
     scene.characters.front().ghosts.front().pose = worldPose(ghost, frame);
-    for (std::size_t p = 0; p < presets.size(); ++p)
-      views[p] = {
-          render::presetCamera(presets[p], scene, float(panes[p].width) / float(panes[p].height)),
-          std::string(render::cameraPresetName(presets[p]))};
+    if (cameras == Cameras::Moving) frameViews(scene);
     // As export: frame i is submitted before frame i - 1 is read back.
     if (renderer.inFlight() == render::OffscreenRenderer::kInFlight && !collect())
       return std::nullopt;
@@ -70,8 +89,10 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
   const double cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
   std::printf("%-6s %zu frames in %.2f s: %.1f fps (%.2f ms a frame; CPU %.2f ms a frame, all "
               "threads, Mesa's included; pixel checksum %llu)\n",
-              layout == render::Layout::Grid ? "grid" : "single", frames, seconds,
-              double(frames) / seconds, 1000.0 * seconds / double(frames),
+              cameras == Cameras::Moving       ? "moving"
+              : layout == render::Layout::Grid ? "grid"
+                                               : "single",
+              frames, seconds, double(frames) / seconds, 1000.0 * seconds / double(frames),
               1000.0 * cpuSeconds / double(frames), static_cast<unsigned long long>(checksum));
   return double(frames) / seconds;
 }
@@ -83,7 +104,9 @@ int runBenchRender(const std::vector<std::string>& args) {
                   "Renders consecutive frames of a generated demo take at 1280x720 with ghost\n"
                   "hands of a second demo motion, as one front view and as the 2x2 grid (front,\n"
                   "side, top, hands), reading every frame's pixels back into an image as export\n"
-                  "does, and prints frames per second of each.",
+                  "does, and prints frames per second of each. Cameras are still, framed over\n"
+                  "all the frames as export frames a clip; the \"moving\" line is the front view\n"
+                  "framed on every frame's pose, so that the camera moves every frame.",
                   {{"frames", "N", "frames per layout (default 300)"},
                    {"samples", "N", "MSAA samples (default 0, as twh export)"},
                    {"fxaa", "on|off", "FXAA pass (default on, as twh export)"}});
@@ -111,12 +134,16 @@ int runBenchRender(const std::vector<std::string>& args) {
   if (!renderer) return failUsage(renderer.error().text());
   std::printf("%dx%d, %.0f MSAA samples, FXAA %s, %s\n", kWidth, kHeight, samples, fxaa.c_str(),
               renderer.value()->description().c_str());
-  const auto grid = timeFrames(*renderer.value(), render::Layout::Grid, motion, ghost, mesh.value(),
-                               std::size_t(frames));
-  const auto single = timeFrames(*renderer.value(), render::Layout::Single, motion, ghost,
-                                 mesh.value(), std::size_t(frames));
-  if (!grid || !single) return 2;
+  auto time = [&](render::Layout layout, Cameras cameras) {
+    return timeFrames(*renderer.value(), layout, cameras, motion, ghost, mesh.value(),
+                      std::size_t(frames));
+  };
+  const auto grid = time(render::Layout::Grid, Cameras::Still);
+  const auto moving = time(render::Layout::Single, Cameras::Moving);
+  const auto single = time(render::Layout::Single, Cameras::Still);
+  if (!grid || !moving || !single) return 2;
   std::printf("render fps 720p grid: %.1f\n", *grid);
+  std::printf("render fps 720p single, camera moving every frame: %.1f\n", *moving);
   std::printf("render fps 720p single: %.1f\n", *single);
   return 0;
 }

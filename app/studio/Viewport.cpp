@@ -168,12 +168,12 @@ void Viewport::paintGL() {
   const std::vector<render::Pane> pixels = render::layoutPanes(layout, w, h);
   const std::vector<render::Scene> scenes = paneScenes();
   if (renderer_->initialized()) {
-    renderer_->clearDepth();
+    std::vector<render::PaneDraw> panes;
     for (std::size_t i = 0; i < scenes.size(); ++i) {
       const render::Pane& p = pixels[i];
-      renderer_->draw(scenes[i], camera_,
-                      render::Viewport{p.x, h - p.y - p.height, p.width, p.height});
+      panes.push_back({&scenes[i], camera_, {p.x, h - p.y - p.height, p.width, p.height}});
     }
+    renderer_->drawFrame(panes);
   }
 
   // A paint device of its own rather than the widget: QWidget::grab() redirects a painter

@@ -229,6 +229,46 @@ TEST_CASE("the same scene renders to identical pixels") {
   CHECK(draw(scene, camera) == draw(scene, camera));
 }
 
+TEST_CASE("still cameras get the backdrop copied with the pixels it is drawn with") {
+  const Scene scene = demoScene();
+  renderer(); // starts the QGuiApplication
+  auto still = OffscreenRenderer::create(0, true); // as export
+  REQUIRE(still.ok());
+  auto frame = [&](OffscreenRenderer& gl, const Camera& camera, Layout layout) {
+    std::vector<SceneView> views(std::size_t(paneCount(layout)), SceneView{camera, ""});
+    auto image = gl.render(scene, layout, views, kWidth, kHeight);
+    REQUIRE(image.ok());
+    return image.value();
+  };
+  const Camera camera = preset(CameraPreset::Side, scene);
+  const QImage drawn = frame(*still.value(), camera, Layout::Single);
+  CHECK(still.value()->backdropBuilds() == 0); // seen once: drawn directly
+  const QImage built = frame(*still.value(), camera, Layout::Single);
+  const QImage copied = frame(*still.value(), camera, Layout::Single);
+  CHECK(still.value()->backdropBuilds() == 1);
+  CHECK(still.value()->backdropCopies() == 2);
+  CHECK(differing(built, drawn, QRect(0, 0, kWidth, kHeight), 0) == 0);
+  CHECK(differing(copied, drawn, QRect(0, 0, kWidth, kHeight), 0) == 0);
+
+  // A camera that moves gets its own backdrop, never the kept one.
+  Camera turned = camera;
+  turned.orbit(25.0f, 10.0f);
+  const QImage moved = frame(*still.value(), turned, Layout::Single);
+  auto fresh = OffscreenRenderer::create(0, true);
+  REQUIRE(fresh.ok());
+  CHECK(differing(moved, frame(*fresh.value(), turned, Layout::Single),
+                  QRect(0, 0, kWidth, kHeight), 0) == 0);
+  CHECK(differing(moved, copied, QRect(0, 0, kWidth, kHeight), 0) > kWidth * kHeight / 20);
+  CHECK(still.value()->backdropBuilds() == 1);
+
+  // A grid's four panes are kept as one image: the gaps between them included.
+  const QImage grid = frame(*still.value(), camera, Layout::Grid);
+  frame(*still.value(), camera, Layout::Grid);
+  const QImage gridCopied = frame(*still.value(), camera, Layout::Grid);
+  CHECK(still.value()->backdropBuilds() == 2);
+  CHECK(differing(gridCopied, grid, QRect(0, 0, kWidth, kHeight), 0) == 0);
+}
+
 TEST_CASE("frames submitted two at a time read back as the same pictures as one at a time") {
   Scene straight = demoScene();
   Scene bent = demoScene();
