@@ -1,6 +1,8 @@
 #pragma once
 
 #include "core/Error.h"
+#include "render/Layout.h"
+#include "render/Scene.h"
 
 #include <memory>
 #include <span>
@@ -29,6 +31,14 @@ public:
   struct Region {
     int x = 0, y = 0, width = 0, height = 0;
   };
+
+  /// The part of a pane (OpenGL's convention, in a framebuffer `height` pixels high) where
+  /// the scene's characters may be: each joint projected through the camera with the reach
+  /// of the surface it carries; the whole pane when a joint is near or behind the eye;
+  /// empty with none. Background, floor and labels have no hard edges: only this part
+  /// needs smoothing.
+  static Region characterRegion(const Scene& scene, const Camera& camera, const Pane& pane,
+                                int height);
 
   /// Draws the smoothed `texture` (an RGBA image of width x height) into the regions of
   /// the framebuffer bound now (of the same size), leaving the rest of it alone: only

@@ -8,6 +8,7 @@
 #include <QFontMetrics>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
 #include <QOpenGLFunctions>
 #include <QOpenGLPaintDevice>
 #include <QPainter>
@@ -25,12 +26,14 @@ constexpr float kZoomPerNotch = 1.15f;
 } // namespace
 
 Viewport::Viewport(QWidget* parent)
-    : QOpenGLWidget(parent), renderer_(std::make_unique<render::SceneRenderer>()) {
+    : QOpenGLWidget(parent), renderer_(std::make_unique<render::SceneRenderer>()),
+      fxaa_(std::make_unique<render::FxaaPass>()) {
+  // No multisampling: FXAA over the characters, as export, costs a fraction of it on a
+  // software rasteriser, and lets a still camera's backdrop be copied (render::Backdrop).
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
-  format.setSamples(4);
   setFormat(format);
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::ClickFocus);
@@ -149,7 +152,8 @@ void Viewport::initializeGL() {
   glDescription_ = QStringLiteral("%1, %2").arg(
       QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER))),
       QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_VERSION))));
-  const auto ready = renderer_->initialize();
+  auto ready = renderer_->initialize();
+  if (ready) ready = fxaa_->initialize(*context()->extraFunctions());
   glError_ = ready ? QString() : QString::fromStdString(ready.error().text());
 }
 
@@ -157,7 +161,40 @@ void Viewport::releaseGL() {
   if (!renderer_->initialized()) return;
   makeCurrent();
   renderer_->release();
+  fxaa_->release();
+  drawn_.reset();
   doneCurrent();
+}
+
+void Viewport::drawFrame(const std::vector<render::Scene>& scenes,
+                         const std::vector<render::Pane>& pixels, int w, int h) {
+  if (!drawn_ || drawn_->size() != QSize(w, h)) {
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    format.setInternalTextureFormat(GL_RGBA8);
+    drawn_ = std::make_unique<QOpenGLFramebufferObject>(QSize(w, h), format);
+  }
+  QOpenGLExtraFunctions* gl = context()->extraFunctions();
+  drawn_->bind();
+  gl->glClearColor(0.93f, 0.93f, 0.94f, 1.0f); // between the panes of a grid
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  std::vector<render::PaneDraw> panes;
+  std::vector<render::FxaaPass::Region> regions;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const render::Pane& p = pixels[i];
+    panes.push_back({&scenes[i], camera_, {p.x, h - p.y - p.height, p.width, p.height}});
+    regions.push_back(render::FxaaPass::characterRegion(scenes[i], camera_, p, h));
+  }
+  renderer_->drawFrame(panes);
+  // The picture as drawn, then the characters' parts smoothed over it. A blit with the
+  // scissor test on is one llvmpipe copies tile by tile.
+  gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  gl->glEnable(GL_SCISSOR_TEST);
+  gl->glScissor(0, 0, w, h);
+  gl->glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl->glDisable(GL_SCISSOR_TEST);
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  fxaa_->apply(drawn_->texture(), w, h, regions);
 }
 
 void Viewport::paintGL() {
@@ -167,14 +204,7 @@ void Viewport::paintGL() {
   const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
   const std::vector<render::Pane> pixels = render::layoutPanes(layout, w, h);
   const std::vector<render::Scene> scenes = paneScenes();
-  if (renderer_->initialized()) {
-    std::vector<render::PaneDraw> panes;
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-      const render::Pane& p = pixels[i];
-      panes.push_back({&scenes[i], camera_, {p.x, h - p.y - p.height, p.width, p.height}});
-    }
-    renderer_->drawFrame(panes);
-  }
+  if (renderer_->initialized() && glError_.isEmpty()) drawFrame(scenes, pixels, w, h);
 
   // A paint device of its own rather than the widget: QWidget::grab() redirects a painter
   // opened on the widget into its pixmap, under the framebuffer image, so the labels would

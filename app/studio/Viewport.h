@@ -4,9 +4,11 @@
 #include "app/studio/ModelOverlay.h"
 #include "render/CameraPresets.h"
 #include "render/DyadPlacement.h"
+#include "render/FxaaPass.h"
 #include "render/Scene.h"
 #include "render/SceneRenderer.h"
 
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QStringList>
@@ -85,11 +87,17 @@ private:
   void hoverAt(QPoint at);
   /// Poses the take's character and its partner's at `frame` (each clamped to its motion).
   void poseCharacters(std::int64_t frame);
+  /// Draws the panes into drawn_ and from it into the widget's framebuffer.
+  void drawFrame(const std::vector<render::Scene>& scenes, const std::vector<render::Pane>& pixels,
+                 int w, int h);
   /// The annotation labels in a box at the top right.
   void paintAnnotationLabels(QPainter& painter) const;
 
   std::shared_ptr<const LoadedTake> take_;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  /// The frame is drawn here, then copied into the widget with its characters smoothed.
+  std::unique_ptr<QOpenGLFramebufferObject> drawn_;
+  std::unique_ptr<render::FxaaPass> fxaa_;
   render::Scene scene_;
   render::Camera camera_;
   render::CameraPreset preset_ = render::CameraPreset::Front;
