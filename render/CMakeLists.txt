@@ -36,6 +36,7 @@ add_library(twh_render STATIC
   Layout.cpp
   OffscreenRenderer.cpp
   PaneOverlay.cpp
+  ReadbackThread.cpp
   SceneRenderer.cpp
   SegmentShape.cpp
   ShaderProgram.cpp

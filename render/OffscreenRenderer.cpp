@@ -45,19 +45,19 @@ Result<std::unique_ptr<OffscreenRenderer>> OffscreenRenderer::create(int samples
                       reinterpret_cast<const char*>(gl->glGetString(GL_VERSION));
   out->renderer_ = std::make_unique<SceneRenderer>();
   if (auto ready = out->renderer_->initialize(); !ready) return ready.error();
-  if (fxaa) {
-    out->fxaa_ = std::make_unique<FxaaPass>();
-    if (auto ready = out->fxaa_->initialize(*out->context_->extraFunctions()); !ready)
-      return ready.error();
-  }
+  out->fxaa_ = fxaa;
   out->context_->doneCurrent();
+  auto readback = ReadbackThread::create(*out->context_, fxaa);
+  if (!readback) return readback.error();
+  out->readback_ = std::move(readback.value());
   return out;
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
+  submitted_.clear();
+  readback_.reset();
   if (context_ && surface_ && context_->makeCurrent(surface_.get())) {
     if (renderer_) renderer_->release();
-    if (fxaa_) fxaa_->release();
     for (Targets& targets : targets_)
       targets = {};
     context_->doneCurrent();
@@ -95,12 +95,6 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(Targets& targets, int width, 
   plain.setInternalTextureFormat(GL_RGBA8);
   targets.resolved = std::make_unique<QOpenGLFramebufferObject>(size, plain);
   if (!targets.resolved->isValid()) return Error{"", 0, "could not create a framebuffer"};
-  if (fxaa_) {
-    QOpenGLFramebufferObjectFormat colourOnly;
-    colourOnly.setInternalTextureFormat(GL_RGBA8);
-    targets.smoothed = std::make_unique<QOpenGLFramebufferObject>(size, colourOnly);
-    if (!targets.smoothed->isValid()) return Error{"", 0, "could not create the FXAA framebuffer"};
-  }
   return Done{};
 }
 
@@ -152,32 +146,27 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout lay
   gl->glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT); // the depth: by drawFrame
   Submitted frame;
-  frame.targets = slot;
   frame.panes = layoutPanes(layout, width, height);
-  frame.width = width, frame.height = height;
   std::vector<PaneDraw> panes;
+  ReadbackThread::Frame drawn{targets.resolved->texture(), width, height, nullptr, {}};
   for (std::size_t i = 0; i < frame.panes.size(); ++i) {
     const Pane& pane = frame.panes[i];
-    panes.push_back({&scenes[scenes.size() == 1 ? 0 : i],
+    const Scene& scene = scenes[scenes.size() == 1 ? 0 : i];
+    panes.push_back({&scene,
                      views[i].camera,
                      {pane.x, height - pane.y - pane.height, pane.width, pane.height}});
+    if (fxaa_)
+      drawn.smooth.push_back(FxaaPass::characterRegion(scene, views[i].camera, pane, height));
   }
   renderer_->drawFrame(panes);
   if (targets.multisampled)
     QOpenGLFramebufferObject::blitFramebuffer(targets.resolved.get(), targets.multisampled.get());
-  if (fxaa_) {
-    // Background, floor and labels have no hard edges: smooth only where characters are.
-    // Only those regions of `smoothed` are drawn and read back: copying the rest over from
-    // `resolved` (a blit) would make this thread wait for the frame's rasterisation.
-    for (std::size_t i = 0; i < frame.panes.size(); ++i)
-      frame.smoothedRegions.push_back(FxaaPass::characterRegion(
-          scenes[scenes.size() == 1 ? 0 : i], views[i].camera, frame.panes[i], height));
-    targets.smoothed->bind();
-    fxaa_->apply(targets.resolved->texture(), width, height, frame.smoothedRegions);
-  }
-  // Hands the frame to Mesa's rasteriser threads now, not at the read-back.
+  // Hands the frame to Mesa's rasteriser threads now; the read-back thread waits for it.
+  drawn.drawn = gl->glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   gl->glFlush();
+  QOpenGLFramebufferObject::bindDefault();
   context_->doneCurrent();
+  frame.pixels = readback_->finish(std::move(drawn));
   frame.scenes.assign(scenes.begin(), scenes.end());
   frame.views.assign(views.begin(), views.end());
   submitted_.push_back(std::move(frame));
@@ -189,29 +178,9 @@ Result<QImage> OffscreenRenderer::collect() {
   if (submitted_.empty()) return Error{"", 0, "no frame was submitted"};
   Submitted frame = std::move(submitted_.front());
   submitted_.pop_front();
-  if (!context_->makeCurrent(surface_.get()))
-    return Error{"", 0, "could not make the OpenGL context current"};
-  Targets& targets = targets_[frame.targets];
-  // Every pass leaves alpha at 1, so the BGRA bytes are a ready Format_RGB32 image,
-  // bottom row first: the whole picture, then the smoothed regions over it.
-  QImage image(frame.width, frame.height, QImage::Format_RGB32);
-  auto* gl = context_->extraFunctions();
-  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  targets.resolved->bind();
-  gl->glReadPixels(0, 0, frame.width, frame.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bits());
-  if (targets.smoothed) {
-    targets.smoothed->bind();
-    gl->glPixelStorei(GL_PACK_ROW_LENGTH, frame.width);
-    for (const FxaaPass::Region& region : frame.smoothedRegions)
-      if (region.width > 0 && region.height > 0)
-        gl->glReadPixels(
-            region.x, region.y, region.width, region.height, GL_BGRA, GL_UNSIGNED_BYTE,
-            image.bits() +
-                (std::size_t(region.y) * std::size_t(frame.width) + std::size_t(region.x)) * 4);
-    gl->glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  }
-  QOpenGLFramebufferObject::bindDefault();
-  context_->doneCurrent();
+  auto pixels = frame.pixels.get();
+  if (!pixels) return pixels.error();
+  QImage image = std::move(pixels.value());
   image.mirror();
   QPainter painter(&image);
   if (frame.scenes.size() == 1)

@@ -3,11 +3,13 @@
 #include "core/Error.h"
 #include "render/FxaaPass.h"
 #include "render/Layout.h"
+#include "render/ReadbackThread.h"
 #include "render/Scene.h"
 
 #include <QImage>
 #include <array>
 #include <deque>
+#include <future>
 #include <memory>
 #include <span>
 #include <string>
@@ -47,9 +49,9 @@ public:
 
   /// render() in two halves, so that a sequence of frames overlaps: submit() issues a
   /// frame's drawing into a framebuffer of its own and returns while Mesa's threads
-  /// rasterise it; collect() reads back the oldest submitted frame (waiting for it) and
-  /// paints its labels. Up to kInFlight frames may be submitted and not yet collected;
-  /// render() needs none in flight.
+  /// rasterise it (a ReadbackThread then smooths and reads it); collect() takes the oldest
+  /// submitted frame's pixels (waiting for them) and paints its labels. Up to kInFlight frames may
+  /// be submitted and not yet collected; render() needs none in flight.
   Result<Done> submit(std::span<const Scene> scenes, Layout layout,
                       std::span<const SceneView> views, int width, int height);
   Result<QImage> collect();
@@ -69,16 +71,13 @@ private:
   struct Targets {
     std::unique_ptr<QOpenGLFramebufferObject> multisampled; ///< drawn into with MSAA
     std::unique_ptr<QOpenGLFramebufferObject> resolved; ///< the picture (drawn into without MSAA)
-    std::unique_ptr<QOpenGLFramebufferObject> smoothed; ///< FXAA of resolved, in regions
   };
-  /// A submitted frame: where it is drawn and what its labels need.
+  /// A submitted frame: its pixels to come and what its labels need.
   struct Submitted {
-    std::size_t targets = 0;
+    std::future<Result<QImage>> pixels; ///< from readback_, bottom row first
     std::vector<Scene> scenes;
     std::vector<SceneView> views;
     std::vector<Pane> panes;
-    std::vector<FxaaPass::Region> smoothedRegions; ///< drawn into Targets::smoothed
-    int width = 0, height = 0;
   };
 
   OffscreenRenderer();
@@ -88,8 +87,9 @@ private:
   std::unique_ptr<QOpenGLContext> context_;
   std::unique_ptr<QOffscreenSurface> surface_;
   std::unique_ptr<SceneRenderer> renderer_;
-  std::unique_ptr<FxaaPass> fxaa_; ///< null without FXAA
+  bool fxaa_ = false;
   std::array<Targets, kInFlight> targets_;
+  std::unique_ptr<ReadbackThread> readback_; ///< stops before the context goes
   std::deque<Submitted> submitted_;
   std::size_t submissions_ = 0;
   std::string description_;

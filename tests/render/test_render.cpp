@@ -295,6 +295,36 @@ TEST_CASE("frames submitted two at a time read back as the same pictures as one 
   CHECK_FALSE(gl.collect().ok());
 }
 
+TEST_CASE("frames still in flight are dropped cleanly: discarded or when the renderer goes") {
+  Scene straight = demoScene();
+  Scene bent = demoScene();
+  bent.characters.front().pose = posed(60.0);
+  const Camera camera = preset(CameraPreset::Front, straight);
+  const SceneView view{camera, ""};
+  renderer(); // starts the QGuiApplication
+  {
+    auto gl = OffscreenRenderer::create(0, true);
+    REQUIRE(gl.ok());
+    REQUIRE(gl.value()->submit({&straight, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+    REQUIRE(gl.value()->submit({&bent, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  } // destroyed with two frames being read back
+  auto gl = OffscreenRenderer::create(0, true);
+  REQUIRE(gl.ok());
+  const QImage straightAlone =
+      gl.value()->render(straight, Layout::Single, {&view, 1}, kWidth, kHeight).value();
+  REQUIRE(gl.value()->submit({&straight, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  REQUIRE(gl.value()->submit({&straight, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  gl.value()->discardInFlight();
+  CHECK(gl.value()->inFlight() == 0);
+  // The next frames draw into the framebuffers the discarded ones were read from.
+  REQUIRE(gl.value()->submit({&bent, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  REQUIRE(gl.value()->submit({&straight, 1}, Layout::Single, {&view, 1}, kWidth, kHeight).ok());
+  const QImage bentThen = gl.value()->collect().value();
+  const QImage straightThen = gl.value()->collect().value();
+  CHECK(differing(bentThen, straightAlone) > 100);
+  CHECK(differing(straightThen, straightAlone, QRect(0, 0, kWidth, kHeight), 0) == 0);
+}
+
 TEST_CASE("resizing and re-creating the renderer keeps the pictures") {
   const Scene scene = demoScene();
   const Camera camera = preset(CameraPreset::Front, scene, 200, 150);
