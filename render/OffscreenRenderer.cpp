@@ -12,8 +12,6 @@
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <algorithm>
-#include <cmath>
-#include <glm/trigonometric.hpp>
 
 namespace twh::render {
 

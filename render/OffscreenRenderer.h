@@ -1,7 +1,6 @@
 #pragma once
 
 #include "core/Error.h"
-#include "render/FxaaPass.h"
 #include "render/Layout.h"
 #include "render/ReadbackThread.h"
 #include "render/Scene.h"
