@@ -104,11 +104,12 @@ Result<QImage> ReadbackThread::readBack(Gl& gl, const Frame& frame) {
   f.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, frame.texture, 0);
   if (f.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return Error{"", 0, "the frame's picture cannot be read back (incomplete framebuffer)"};
-  // Every pass leaves alpha at 1, so the BGRA bytes are a ready Format_RGB32 image,
-  // bottom row first: the whole picture, then the smoothed regions over it.
-  QImage image(frame.width, frame.height, QImage::Format_RGB32);
+  // Every pass leaves alpha at 1, so the RGBA bytes are a ready Format_RGBX8888 image,
+  // bottom row first: the whole picture, then the smoothed regions over it. RGBA is the
+  // texture's own order: Mesa copies it, where BGRA would cost a conversion pass.
+  QImage image(frame.width, frame.height, QImage::Format_RGBX8888);
   f.glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  f.glReadPixels(0, 0, frame.width, frame.height, GL_BGRA, GL_UNSIGNED_BYTE, image.bits());
+  f.glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
   const bool smoothing =
       fxaa_ && std::any_of(frame.smooth.begin(), frame.smooth.end(), [](const auto& region) {
         return region.width > 0 && region.height > 0;
@@ -128,7 +129,7 @@ Result<QImage> ReadbackThread::readBack(Gl& gl, const Frame& frame) {
     for (const FxaaPass::Region& region : frame.smooth)
       if (region.width > 0 && region.height > 0)
         f.glReadPixels(
-            region.x, region.y, region.width, region.height, GL_BGRA, GL_UNSIGNED_BYTE,
+            region.x, region.y, region.width, region.height, GL_RGBA, GL_UNSIGNED_BYTE,
             image.bits() +
                 (std::size_t(region.y) * std::size_t(frame.width) + std::size_t(region.x)) * 4);
     f.glPixelStorei(GL_PACK_ROW_LENGTH, 0);

@@ -13,7 +13,7 @@ namespace twh::exporter {
 class FrameSink {
 public:
   virtual ~FrameSink() = default;
-  /// Takes the next frame (Format_RGB32 at the size the sink was opened with).
+  /// Takes the next frame (Format_RGBX8888 at the size the sink was opened with).
   virtual Result<Done> write(const QImage& frame) = 0;
   /// Flushes, writes any trailer and moves the result into place.
   virtual Result<Done> finish() = 0;

@@ -15,7 +15,6 @@ struct AVPacket;
 struct AVStream;
 struct AVAudioFifo;
 struct SwrContext;
-struct SwsContext;
 
 namespace twh::exporter {
 
@@ -28,7 +27,7 @@ struct Mp4Format {
   int crf = 20;
 };
 
-/// Encodes frames to an MP4 with FFmpeg's libraries: H.264 (libx264, yuv420p, CRF, BT.709)
+/// Encodes frames to an MP4 with FFmpeg's libraries: H.264 (libx264, yuv420p, CRF, BT.601 matrix)
 /// or MPEG-4 part 2, plus the clip's audio as AAC interleaved with the video in sync (after
 /// video frame k, audio up to (k + 1) / fps has been sent), `+faststart`. The file is
 /// written beside the target under a temporary name and renamed by finish().
@@ -61,7 +60,6 @@ private:
   AVCodecContext* video_ = nullptr;
   AVStream* videoStream_ = nullptr;
   AVFrame* picture_ = nullptr;
-  SwsContext* scaler_ = nullptr;
   AVCodecContext* audioCodec_ = nullptr;
   AVStream* audioStream_ = nullptr;
   AVFrame* sound_ = nullptr;

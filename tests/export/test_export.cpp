@@ -1,8 +1,10 @@
 #include "app/export/ClipExporter.h"
+#include "app/export/Mp4Writer.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/OffscreenRenderer.h"
 #include "tests/export/ExportProbe.h"
 
+#include <QColor>
 #include <QGuiApplication>
 #include <fstream>
 #include <iterator>
@@ -223,4 +225,42 @@ TEST_CASE("annotation labels are burnt in at the top right, and only when asked 
           plain.pixel(x, y) != labelled.pixel(x, y);
   CHECK(topRight > 200);
   CHECK(elsewhere == 0);
+}
+
+TEST_CASE("an MP4 decodes to the colours it was given") {
+  // Saturated patches through YUV 4:2:0 and back: a matrix other than the one the stream
+  // declares moves them by tens of levels.
+  const std::array<QColor, 6> colours = {QColor(220, 30, 30),  QColor(30, 200, 40),
+                                         QColor(40, 60, 230),  QColor(230, 40, 210),
+                                         QColor(240, 140, 30), QColor(128, 128, 128)};
+  QImage frame(384, 64, QImage::Format_RGBX8888);
+  for (std::size_t i = 0; i < colours.size(); ++i)
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x)
+        frame.setPixelColor(int(i) * 64 + x, y, colours[i]);
+  const fs::path out = scratch().path / "patches.mp4";
+  auto writer = Mp4Writer::open(out, {384, 64, 10.0, VideoCodec::H264, 8}, std::nullopt);
+  REQUIRE(writer.ok());
+  for (int i = 0; i < 3; ++i)
+    REQUIRE(writer.value()->write(frame).ok());
+  REQUIRE(writer.value()->finish().ok());
+  const QImage decoded = decodeFrame(out, 0.1);
+  REQUIRE(decoded.size() == frame.size());
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    const QColor got = decoded.pixelColor(int(i) * 64 + 32, 32);
+    INFO("patch " << i << ": decoded " << got.red() << " " << got.green() << " " << got.blue());
+    CHECK(std::abs(got.red() - colours[i].red()) <= 3);
+    CHECK(std::abs(got.green() - colours[i].green()) <= 3);
+    CHECK(std::abs(got.blue() - colours[i].blue()) <= 3);
+  }
+}
+
+TEST_CASE("a frame of the wrong format is refused") {
+  const fs::path out = scratch().path / "wrong-format.mp4";
+  auto writer = Mp4Writer::open(out, {64, 64, 10.0, VideoCodec::H264, 20}, std::nullopt);
+  REQUIRE(writer.ok());
+  const QImage argb(64, 64, QImage::Format_ARGB32);
+  auto written = writer.value()->write(argb);
+  REQUIRE_FALSE(written.ok());
+  CHECK_THAT(written.error().text(), Catch::Contains("wrong size or format"));
 }
