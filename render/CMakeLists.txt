@@ -29,6 +29,7 @@ add_library(twh_render STATIC
   CharacterMesh.cpp
   ContactShadow.cpp
   DyadPlacement.cpp
+  CpuFxaa.cpp
   FxaaPass.cpp
   HeadlessDisplay.cpp
   HeapRetention.cpp

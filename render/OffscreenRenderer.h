@@ -24,7 +24,8 @@ class SceneRenderer;
 
 /// Renders scenes to images with its own OpenGL 3.3 core context, through the same
 /// SceneRenderer a widget uses: the path of `twh render`, video export and the tests.
-/// Anti-aliasing by multisampling (resolved by a blit), by an FXAA post pass, or both.
+/// Anti-aliasing by multisampling (resolved by a blit), by FXAA on the pixels read back
+/// (CpuFxaa, over the characters' regions), or both. Images are Format_RGBX8888.
 /// Needs a QGuiApplication (and so an X display; see HeadlessDisplay). Framebuffers follow
 /// the requested size.
 class OffscreenRenderer {
@@ -48,7 +49,7 @@ public:
 
   /// render() in two halves, so that a sequence of frames overlaps: submit() issues a
   /// frame's drawing into a framebuffer of its own and returns while Mesa's threads
-  /// rasterise it (a ReadbackThread then smooths and reads it); collect() takes the oldest
+  /// rasterise it (a ReadbackThread then reads and smooths it); collect() takes the oldest
   /// submitted frame's pixels (waiting for them) and paints its labels. Up to kInFlight frames may
   /// be submitted and not yet collected; render() needs none in flight.
   Result<Done> submit(std::span<const Scene> scenes, Layout layout,

@@ -3,7 +3,6 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
-#include <QOpenGLFramebufferObject>
 #include <QThread>
 #include <algorithm>
 
@@ -12,9 +11,7 @@ namespace twh::render {
 /// What the thread creates in its context.
 struct ReadbackThread::Gl {
   QOpenGLExtraFunctions* functions = nullptr;
-  FxaaPass fxaa;
   unsigned readFramebuffer = 0; ///< the frame's texture is attached here to be read
-  std::unique_ptr<QOpenGLFramebufferObject> smoothed;
 };
 
 Result<std::unique_ptr<ReadbackThread>> ReadbackThread::create(QOpenGLContext& drawing, bool fxaa) {
@@ -71,12 +68,6 @@ void ReadbackThread::run() {
   }
   Gl gl;
   gl.functions = context_->extraFunctions();
-  if (fxaa_)
-    if (auto ready = gl.fxaa.initialize(*gl.functions); !ready) {
-      context_->doneCurrent();
-      started_.set_value(ready.error());
-      return;
-    }
   gl.functions->glGenFramebuffers(1, &gl.readFramebuffer);
   started_.set_value(Done{});
   for (;;) {
@@ -88,8 +79,6 @@ void ReadbackThread::run() {
     lock.unlock();
     job.image.set_value(readBack(gl, job.frame));
   }
-  gl.fxaa.release();
-  gl.smoothed.reset();
   gl.functions->glDeleteFramebuffers(1, &gl.readFramebuffer);
   context_->doneCurrent();
 }
@@ -105,36 +94,13 @@ Result<QImage> ReadbackThread::readBack(Gl& gl, const Frame& frame) {
   if (f.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return Error{"", 0, "the frame's picture cannot be read back (incomplete framebuffer)"};
   // Every pass leaves alpha at 1, so the RGBA bytes are a ready Format_RGBX8888 image,
-  // bottom row first: the whole picture, then the smoothed regions over it. RGBA is the
-  // texture's own order: Mesa copies it, where BGRA would cost a conversion pass.
+  // bottom row first. RGBA is the texture's own order: Mesa copies it, where BGRA would
+  // cost a conversion pass.
   QImage image(frame.width, frame.height, QImage::Format_RGBX8888);
   f.glPixelStorei(GL_PACK_ALIGNMENT, 4);
   f.glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
-  const bool smoothing =
-      fxaa_ && std::any_of(frame.smooth.begin(), frame.smooth.end(), [](const auto& region) {
-        return region.width > 0 && region.height > 0;
-      });
-  if (smoothing) {
-    if (!gl.smoothed || gl.smoothed->size() != QSize(frame.width, frame.height)) {
-      QOpenGLFramebufferObjectFormat colourOnly;
-      colourOnly.setInternalTextureFormat(GL_RGBA8);
-      gl.smoothed =
-          std::make_unique<QOpenGLFramebufferObject>(frame.width, frame.height, colourOnly);
-      if (!gl.smoothed->isValid()) return Error{"", 0, "could not create the FXAA framebuffer"};
-    }
-    // Only the regions of `smoothed` are drawn and read back, over the picture.
-    gl.smoothed->bind();
-    gl.fxaa.apply(frame.texture, frame.width, frame.height, frame.smooth);
-    f.glPixelStorei(GL_PACK_ROW_LENGTH, frame.width);
-    for (const FxaaPass::Region& region : frame.smooth)
-      if (region.width > 0 && region.height > 0)
-        f.glReadPixels(
-            region.x, region.y, region.width, region.height, GL_RGBA, GL_UNSIGNED_BYTE,
-            image.bits() +
-                (std::size_t(region.y) * std::size_t(frame.width) + std::size_t(region.x)) * 4);
-    f.glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-  }
   f.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (fxaa_) smoother_.apply(image, frame.smooth);
   return image;
 }
 

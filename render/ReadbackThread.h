@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Error.h"
+#include "render/CpuFxaa.h"
 #include "render/FxaaPass.h"
 
 #include <QImage>
@@ -19,8 +20,8 @@ class QThread;
 namespace twh::render {
 
 /// Finishes drawn frames on a thread and OpenGL context of its own (sharing the drawing
-/// context's textures): waits for a frame's drawing, smooths its characters' regions with
-/// FXAA and reads the pixels back. On llvmpipe, sampling or reading a picture just drawn
+/// context's textures): waits for a frame's drawing, reads the pixels back and smooths its
+/// characters' regions with FXAA (CpuFxaa). On llvmpipe, sampling or reading a picture just drawn
 /// makes the thread that asks wait for its rasterisation (~11 ms a frame of the 2x2 grid);
 /// here that wait no longer keeps the drawing thread from posing and drawing the next frame.
 class ReadbackThread {
@@ -63,6 +64,7 @@ private:
   std::deque<Job> jobs_;
   bool stopping_ = false;
   std::promise<Result<Done>> started_;
+  CpuFxaa smoother_; ///< used on the thread only
 };
 
 } // namespace twh::render

@@ -2,10 +2,16 @@
 #include "core/motion/ForwardKinematics.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/CameraPresets.h"
+#include "render/CpuFxaa.h"
+#include "render/FxaaPass.h"
 #include "render/OffscreenRenderer.h"
 
 #include <QGuiApplication>
 #include <QImage>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLFramebufferObject>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 
@@ -231,7 +237,7 @@ TEST_CASE("the same scene renders to identical pixels") {
 
 TEST_CASE("still cameras get the backdrop copied with the pixels it is drawn with") {
   const Scene scene = demoScene();
-  renderer(); // starts the QGuiApplication
+  renderer();                                      // starts the QGuiApplication
   auto still = OffscreenRenderer::create(0, true); // as export
   REQUIRE(still.ok());
   auto frame = [&](OffscreenRenderer& gl, const Camera& camera, Layout layout) {
@@ -381,4 +387,68 @@ TEST_CASE("FXAA smooths the character's edges as 4x MSAA does") {
   // It changes edges only: most pixels are as drawn.
   CHECK(differing(fxaa, aliased, {}, 12) > 100);
   CHECK(differing(fxaa, aliased, {}, 12) < kWidth * kHeight / 20);
+}
+
+TEST_CASE("the export's FXAA on the CPU gives the pixels of the studio's GPU pass") {
+  Scene scene = demoScene();
+  scene.floor = false;
+  const Camera camera = preset(CameraPreset::Front, scene);
+  renderer(); // starts the QGuiApplication
+  auto plain = OffscreenRenderer::create(0, false);
+  REQUIRE(plain.ok());
+  const SceneView view{camera, ""};
+  // Both passes work on OpenGL's rows (bottom first).
+  const QImage aliased =
+      plain.value()->render(scene, Layout::Single, {&view, 1}, kWidth, kHeight).value().mirrored();
+  REQUIRE(aliased.format() == QImage::Format_RGBX8888);
+  const FxaaPass::Region whole{0, 0, kWidth, kHeight};
+
+  QImage onCpu = aliased;
+  CpuFxaa().apply(onCpu, {&whole, 1});
+
+  QOpenGLContext context;
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  context.setFormat(format);
+  REQUIRE(context.create());
+  QOffscreenSurface surface;
+  surface.setFormat(context.format());
+  surface.create();
+  REQUIRE(context.makeCurrent(&surface));
+  QImage onGpu(kWidth, kHeight, QImage::Format_RGBX8888);
+  {
+    QOpenGLExtraFunctions& gl = *context.extraFunctions();
+    unsigned texture = 0;
+    gl.glGenTextures(1, &texture);
+    gl.glBindTexture(GL_TEXTURE_2D, texture);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kWidth, kHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    aliased.constBits());
+    QOpenGLFramebufferObject target(kWidth, kHeight);
+    REQUIRE(target.bind());
+    FxaaPass pass;
+    REQUIRE(pass.initialize(gl).ok());
+    pass.apply(texture, kWidth, kHeight, {&whole, 1});
+    gl.glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, onGpu.bits());
+    pass.release();
+    target.release();
+    gl.glDeleteTextures(1, &texture);
+  }
+  context.doneCurrent();
+
+  long changed = 0, apart = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const QRgb drawn = aliased.pixel(x, y), cpu = onCpu.pixel(x, y), gpu = onGpu.pixel(x, y);
+      changed += cpu != drawn;
+      apart += std::max({std::abs(qRed(cpu) - qRed(gpu)), std::abs(qGreen(cpu) - qGreen(gpu)),
+                         std::abs(qBlue(cpu) - qBlue(gpu))}) > 1;
+    }
+  INFO("smoothed " << changed << " pixels, " << apart << " more than a level from the GPU's");
+  CHECK(changed > 500);
+  CHECK(apart <= changed / 200);
 }
