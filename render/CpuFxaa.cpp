@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace twh::render {
 namespace {
@@ -13,7 +14,7 @@ constexpr float kReduceMul = 1.0f / 8.0f;
 constexpr float kSpanMax = 8.0f;
 constexpr float kEdgeThreshold = 1.0f / 16.0f;
 /// The farthest the blend reads from its pixel: half the longest span, plus the bilinear
-/// neighbour.
+/// neighbour and one to spare.
 constexpr int kMargin = int(kSpanMax / 2) + 2;
 
 struct Colour {
@@ -23,27 +24,24 @@ struct Colour {
   float luma() const { return r * kLumaR + g * kLumaG + b * kLumaB; }
 };
 
-/// The source rectangle (region and margin, clipped to the image) as bytes.
-struct Source {
+/// The region and a margin of kMargin pixels around it, copied with clamp-to-edge (as the
+/// GPU pass's texture samples), so that no read needs a bounds check.
+struct Padded {
   const std::uint8_t* pixels;
-  int x0, y0, width, height; ///< where it lies in the image, and its size
-  int imageWidth, imageHeight;
+  int width; ///< of a row, margins included
 
-  Colour texel(int x, int y) const {
-    x = std::clamp(x, 0, imageWidth - 1) - x0;
-    y = std::clamp(y, 0, imageHeight - 1) - y0;
-    const std::uint8_t* p = pixels + (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
-    return {float(p[0]), float(p[1]), float(p[2])};
-  }
-  /// Bilinear filtering as GL_LINEAR with clamp to edge does, at (x, y) in texel-centre
-  /// coordinates.
+  /// Bilinear filtering (GL_LINEAR) at (x, y) in texel-centre coordinates of the padded
+  /// copy; both are at least 0 within the margin.
   Colour sample(float x, float y) const {
-    const float fx = std::floor(x), fy = std::floor(y);
-    const int ix = int(fx), iy = int(fy);
-    const float ax = x - fx, ay = y - fy;
-    const Colour bottom = texel(ix, iy) * (1 - ax) + texel(ix + 1, iy) * ax;
-    const Colour top = texel(ix, iy + 1) * (1 - ax) + texel(ix + 1, iy + 1) * ax;
-    return bottom * (1 - ay) + top * ay;
+    const int ix = int(x), iy = int(y);
+    const float ax = x - float(ix), ay = y - float(iy);
+    const std::uint8_t* p = pixels + (std::size_t(iy) * std::size_t(width) + std::size_t(ix)) * 4;
+    const std::uint8_t* q = p + std::size_t(width) * 4;
+    const float w00 = (1 - ax) * (1 - ay), w10 = ax * (1 - ay), w01 = (1 - ax) * ay, w11 = ax * ay;
+    auto mix = [&](int c) {
+      return float(p[c]) * w00 + float(p[4 + c]) * w10 + float(q[c]) * w01 + float(q[4 + c]) * w11;
+    };
+    return {mix(0), mix(1), mix(2)};
   }
 };
 
@@ -65,35 +63,52 @@ void CpuFxaa::applyRegion(QImage& image, const FxaaPass::Region& region) {
   const int rx1 = std::min(region.x + region.width, width);
   const int ry1 = std::min(region.y + region.height, height);
   if (rx1 <= rx0 || ry1 <= ry0) return;
-  const int sx0 = std::max(rx0 - kMargin, 0), sy0 = std::max(ry0 - kMargin, 0);
-  const int sx1 = std::min(rx1 + kMargin, width), sy1 = std::min(ry1 + kMargin, height);
-  const int sw = sx1 - sx0, sh = sy1 - sy0;
-  source_.resize(std::size_t(sw) * std::size_t(sh) * 4);
-  luma_.resize(std::size_t(sw) * std::size_t(sh));
-  for (int y = 0; y < sh; ++y) {
-    const std::uint8_t* row = image.constScanLine(sy0 + y) + std::size_t(sx0) * 4;
-    std::uint8_t* copy = source_.data() + std::size_t(y) * std::size_t(sw) * 4;
-    std::copy(row, row + std::size_t(sw) * 4, copy);
-    float* luma = luma_.data() + std::size_t(y) * std::size_t(sw);
-    for (int x = 0; x < sw; ++x)
-      luma[x] = float(copy[4 * x]) * kLumaR + float(copy[4 * x + 1]) * kLumaG +
-                float(copy[4 * x + 2]) * kLumaB;
+  const int rw = rx1 - rx0, rh = ry1 - ry0;
+  const int pw = rw + 2 * kMargin, ph = rh + 2 * kMargin;
+  source_.resize(std::size_t(pw) * std::size_t(ph) * 4);
+  luma_.resize(std::size_t(pw) * std::size_t(ph));
+  edges_.resize(std::size_t(rw));
+  // The copy: image columns clamped to the image, rows likewise.
+  const int copyFrom = std::max(rx0 - kMargin, 0), copyTo = std::min(rx1 + kMargin, width);
+  for (int py = 0; py < ph; ++py) {
+    const int y = std::clamp(ry0 - kMargin + py, 0, height - 1);
+    const auto* row = reinterpret_cast<const std::uint32_t*>(image.constScanLine(y));
+    auto* copy = reinterpret_cast<std::uint32_t*>(source_.data()) + std::size_t(py) * pw;
+    const int left = copyFrom - (rx0 - kMargin); // padded columns left of the image
+    std::fill(copy, copy + left, row[0]);
+    std::memcpy(copy + left, row + copyFrom, std::size_t(copyTo - copyFrom) * 4);
+    std::fill(copy + left + (copyTo - copyFrom), copy + pw, row[width - 1]);
+    const std::uint8_t* bytes = source_.data() + std::size_t(py) * std::size_t(pw) * 4;
+    float* luma = luma_.data() + std::size_t(py) * std::size_t(pw);
+    for (int x = 0; x < pw; ++x)
+      luma[x] = float(bytes[4 * x]) * kLumaR + float(bytes[4 * x + 1]) * kLumaG +
+                float(bytes[4 * x + 2]) * kLumaB;
   }
-  const Source source{source_.data(), sx0, sy0, sw, sh, width, height};
-  auto lumaAt = [&](int x, int y) {
-    x = std::clamp(x, 0, width - 1) - sx0;
-    y = std::clamp(y, 0, height - 1) - sy0;
-    return luma_[std::size_t(y) * std::size_t(sw) + std::size_t(x)];
-  };
-  for (int y = ry0; y < ry1; ++y) {
-    std::uint8_t* out = image.scanLine(y);
-    for (int x = rx0; x < rx1; ++x) {
-      const float lumaM = lumaAt(x, y);
-      const float lumaNW = lumaAt(x - 1, y - 1), lumaNE = lumaAt(x + 1, y - 1);
-      const float lumaSW = lumaAt(x - 1, y + 1), lumaSE = lumaAt(x + 1, y + 1);
-      const float lumaMin = std::min({lumaM, lumaNW, lumaNE, lumaSW, lumaSE});
-      const float lumaMax = std::max({lumaM, lumaNW, lumaNE, lumaSW, lumaSE});
-      if (lumaMax - lumaMin < kEdgeThreshold) continue; // the pixel stays as drawn
+  const Padded source{source_.data(), pw};
+  for (int y = 0; y < rh; ++y) {
+    // Rows of the padded luma: below (y - 1), this one, above (y + 1), from the first
+    // column of the region.
+    const float* below = luma_.data() + std::size_t(y + kMargin - 1) * pw + kMargin;
+    const float* here = below + pw;
+    const float* above = here + pw;
+    std::uint8_t* edge = edges_.data();
+    // The edge test of every pixel first: a loop the compiler vectorises.
+    for (int x = 0; x < rw; ++x) {
+      const float lumaMin = std::min(
+          std::min(std::min(below[x - 1], below[x + 1]), std::min(above[x - 1], above[x + 1])),
+          here[x]);
+      const float lumaMax = std::max(
+          std::max(std::max(below[x - 1], below[x + 1]), std::max(above[x - 1], above[x + 1])),
+          here[x]);
+      edge[x] = lumaMax - lumaMin >= kEdgeThreshold;
+    }
+    std::uint8_t* out = image.scanLine(ry0 + y) + std::size_t(rx0) * 4;
+    for (int x = 0; x < rw; ++x) {
+      if (!edge[x]) continue; // the pixel stays as drawn
+      const float lumaNW = below[x - 1], lumaNE = below[x + 1];
+      const float lumaSW = above[x - 1], lumaSE = above[x + 1];
+      const float lumaMin = std::min({here[x], lumaNW, lumaNE, lumaSW, lumaSE});
+      const float lumaMax = std::max({here[x], lumaNW, lumaNE, lumaSW, lumaSE});
       float dx = -((lumaNW + lumaNE) - (lumaSW + lumaSE));
       float dy = (lumaNW + lumaSW) - (lumaNE + lumaSE);
       const float reduce =
@@ -101,7 +116,8 @@ void CpuFxaa::applyRegion(QImage& image, const FxaaPass::Region& region) {
       const float scale = 1.0f / (std::min(std::abs(dx), std::abs(dy)) + reduce);
       dx = std::clamp(dx * scale, -kSpanMax, kSpanMax);
       dy = std::clamp(dy * scale, -kSpanMax, kSpanMax);
-      auto at = [&](float t) { return source.sample(float(x) + dx * t, float(y) + dy * t); };
+      const float px = float(x + kMargin), py = float(y + kMargin);
+      auto at = [&](float t) { return source.sample(px + dx * t, py + dy * t); };
       const Colour nearPair = (at(1.0f / 3.0f - 0.5f) + at(2.0f / 3.0f - 0.5f)) * 0.5f;
       const Colour farPair = nearPair * 0.5f + (at(-0.5f) + at(0.5f)) * 0.25f;
       const float lumaFar = farPair.luma();

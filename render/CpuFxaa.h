@@ -27,6 +27,7 @@ private:
 
   std::vector<std::uint8_t> source_; ///< the region and its margin, before smoothing
   std::vector<float> luma_;          ///< luma of each pixel of source_
+  std::vector<std::uint8_t> edges_;  ///< a row's edge test: 1 where FXAA blends
 };
 
 } // namespace twh::render
