@@ -179,7 +179,6 @@ Result<QImage> OffscreenRenderer::collect() {
   auto pixels = frame.pixels.get();
   if (!pixels) return pixels.error();
   QImage image = std::move(pixels.value());
-  image.mirror();
   QPainter painter(&image);
   if (frame.scenes.size() == 1)
     paintPaneOverlay(painter, frame.scenes[0], frame.panes, frame.views);

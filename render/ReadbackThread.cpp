@@ -94,13 +94,14 @@ Result<QImage> ReadbackThread::readBack(Gl& gl, const Frame& frame) {
   if (f.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     return Error{"", 0, "the frame's picture cannot be read back (incomplete framebuffer)"};
   // Every pass leaves alpha at 1, so the RGBA bytes are a ready Format_RGBX8888 image,
-  // bottom row first. RGBA is the texture's own order: Mesa copies it, where BGRA would
-  // cost a conversion pass.
+  // bottom row first until it is mirrored. RGBA is the texture's own order: Mesa copies it, where
+  // BGRA would cost a conversion pass.
   QImage image(frame.width, frame.height, QImage::Format_RGBX8888);
   f.glPixelStorei(GL_PACK_ALIGNMENT, 4);
   f.glReadPixels(0, 0, frame.width, frame.height, GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
   f.glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (fxaa_) smoother_.apply(image, frame.smooth);
+  image.mirror();
   return image;
 }
 

@@ -41,7 +41,7 @@ public:
     GLsync drawn = nullptr;
     std::vector<FxaaPass::Region> smooth; ///< ignored without FXAA
   };
-  /// Queues the frame; the image (Format_RGBX8888, bottom row first) arrives through the
+  /// Queues the frame; the image (Format_RGBX8888, top row first) arrives through the
   /// future once the pixels are read. Frames finish in the order given.
   std::future<Result<QImage>> finish(Frame frame);
 
