@@ -76,9 +76,10 @@ public:
   static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton,
                                                             const ImportedBody& body);
 
-  /// How finely the body is tessellated: Coarse has half the vertices around each piece
-  /// (12,656 triangles for the TWH skeleton against 31,104), for views where the body is
-  /// small on screen. An imported body has one level: both give it.
+  /// How finely the body is tessellated: Coarse has half the vertices around each piece of
+  /// the trunk and a third around the hands' (8,680 triangles for the TWH skeleton, 1,398 a
+  /// hand, against 31,104 and 6,212), for views where the body is small on screen. An imported body
+  /// has one level: both give it.
   enum class Detail { Full, Coarse };
 
   const std::vector<SkinnedVertex>& vertices() const { return vertices_; }

@@ -9,9 +9,9 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 /// Rings of a cap: a third of the vertices around (small pieces, such as finger
-/// segments, are drawn with few vertices around and need fewer rings), 4 to 7.
+/// segments, are drawn with few vertices around and need fewer rings), 2 to 7.
 int capRings(int around) {
-  return std::clamp(around / 3, 4, 7);
+  return std::clamp(around / 3, 2, 7);
 }
 
 /// A unit axis and two unit directions perpendicular to it, the first as close to `hint`
