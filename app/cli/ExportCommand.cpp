@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -214,16 +215,21 @@ int runExport(const std::vector<std::string>& args) {
     if (auto failed = synthesize(model, *cmd.value("bvh"), cmd.value("wav"), models.back()))
       return failUsage(*failed);
   }
-  auto input = exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models);
+  // The takes load on another thread while the display, Qt and the renderer start (each
+  // ~0.2 s; the four takes of a grid ~0.3 s).
+  auto loading = std::async(std::launch::async, [&] {
+    return exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models);
+  });
+  auto session = startGuiSession();
+  std::optional<Result<std::unique_ptr<render::OffscreenRenderer>>> renderer;
+  if (session) renderer = render::OffscreenRenderer::create(settings.samples, settings.fxaa);
+  auto input = loading.get();
   if (!input) return failUsage(input.error().text());
   if (annotations) input->annotations = std::move(*annotations);
   if (auto range = exporter::validateExport(*input, settings); !range)
     return failUsage(range.error().text());
-
-  auto session = startGuiSession();
   if (!session) return 2;
-  auto renderer = render::OffscreenRenderer::create(settings.samples, settings.fxaa);
-  if (!renderer) return failUsage(renderer.error().text());
+  if (!*renderer) return failUsage(renderer->error().text());
   exporter::ExportControl control;
   control.cancel = &interrupted;
   const bool terminal = ::isatty(STDERR_FILENO);
@@ -233,7 +239,7 @@ int runExport(const std::vector<std::string>& args) {
     };
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
-  auto summary = exporter::exportClip(*input, settings, *renderer.value(), control);
+  auto summary = exporter::exportClip(*input, settings, *renderer->value(), control);
   if (terminal) std::fprintf(stderr, "\n");
   if (!summary) return failUsage(summary.error().text());
   std::printf("wrote %s: %zu frames, %.3f s at %g fps, %dx%d, %s, in %.2f s (%.2fx real time)\n",
