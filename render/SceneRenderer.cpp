@@ -179,7 +179,26 @@ ShadowCasters SceneRenderer::shadowCasters(const Scene& scene,
   return casters;
 }
 
-void SceneRenderer::drawShadow(const ShadowSquare& shadow, const glm::mat4& viewProjection) {
+SceneRenderer::PanePose SceneRenderer::pose(const Scene& scene) {
+  PanePose out;
+  out.skins.resize(scene.characters.size());
+  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
+    const SceneCharacter& character = scene.characters[c];
+    if (!drawable(character)) continue;
+    out.skins[c].resize(character.mesh->jointCount());
+    character.mesh->skinMatrices(character.pose, out.skins[c]);
+  }
+  const ShadowCasters casters = shadowCasters(scene, out.skins);
+  out.shadowed = scene.floor && !casters.starts.empty();
+  if (out.shadowed) {
+    out.shadow = shadow_->update(casters);
+    out.shadowTexture = shadow_->texture();
+  }
+  return out;
+}
+
+void SceneRenderer::drawShadow(const ShadowSquare& shadow, unsigned texture,
+                               const glm::mat4& viewProjection) {
   shadowProgram_->bind();
   shadowProgram_->setUniformValue("uViewProjection",
                                   QMatrix4x4(glm::value_ptr(glm::transpose(viewProjection))));
@@ -187,7 +206,7 @@ void SceneRenderer::drawShadow(const ShadowSquare& shadow, const glm::mat4& view
   shadowProgram_->setUniformValue("uHalfSize", shadow.halfSize);
   shadowProgram_->setUniformValue("uShadow", 0);
   gl_->glActiveTexture(GL_TEXTURE0);
-  gl_->glBindTexture(GL_TEXTURE_2D, shadow_->texture());
+  gl_->glBindTexture(GL_TEXTURE_2D, texture);
   gl_->glEnable(GL_BLEND);
   gl_->glBlendFuncSeparate(GL_DST_COLOR, GL_ZERO, GL_ZERO, GL_ONE);
   gl_->glDisable(GL_CULL_FACE);
@@ -201,6 +220,11 @@ void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
   if (!gl_) return;
   // One clear of the whole framebuffer: clearing each pane's own part instead is a
   // scissored clear, which Mesa draws as a quad (on llvmpipe a pass over every pixel).
+  // The CPU's share of every pane first: on llvmpipe the backdrop's copy below waits for
+  // the rasteriser to finish the frame before, and this work overlaps that.
+  std::vector<PanePose> poses;
+  for (const PaneDraw& pane : panes)
+    poses.push_back(pose(*pane.scene));
   gl_->glDisable(GL_SCISSOR_TEST);
   gl_->glDepthMask(GL_TRUE);
   gl_->glClear(GL_DEPTH_BUFFER_BIT);
@@ -217,29 +241,21 @@ void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
          pane.viewport.y});
   }
   backdrop_.draw(backdrops);
-  for (const PaneDraw& pane : panes)
-    drawPane(*pane.scene, pane.camera, pane.viewport);
+  for (std::size_t i = 0; i < panes.size(); ++i)
+    drawPane(*panes[i].scene, poses[i], panes[i].camera, panes[i].viewport);
 }
 
-void SceneRenderer::drawPane(const Scene& scene, const Camera& camera, const Viewport& viewport) {
+void SceneRenderer::drawPane(const Scene& scene, const PanePose& pose, const Camera& camera,
+                             const Viewport& viewport) {
   gl_->glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glEnable(GL_SCISSOR_TEST);
   gl_->glDepthMask(GL_TRUE);
-
-  std::vector<std::vector<glm::mat4>> skins(scene.characters.size());
-  for (std::size_t c = 0; c < scene.characters.size(); ++c) {
-    const SceneCharacter& character = scene.characters[c];
-    if (!drawable(character)) continue;
-    skins[c].resize(character.mesh->jointCount());
-    character.mesh->skinMatrices(character.pose, skins[c]);
-  }
-  const ShadowCasters casters = shadowCasters(scene, skins);
-  const ShadowSquare shadow = scene.floor ? shadow_->update(casters) : ShadowSquare{};
+  const std::vector<std::vector<glm::mat4>>& skins = pose.skins;
 
   const glm::mat4 viewProjection =
       camera.projection(float(viewport.width) / float(viewport.height)) * camera.view();
-  if (scene.floor && !casters.starts.empty()) drawShadow(shadow, viewProjection);
+  if (pose.shadowed) drawShadow(pose.shadow, pose.shadowTexture, viewProjection);
   gl_->glEnable(GL_DEPTH_TEST);
   gl_->glDepthFunc(GL_LEQUAL);
 

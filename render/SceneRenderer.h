@@ -58,12 +58,22 @@ public:
 
 private:
   struct GpuMesh;
+  /// What drawing a pane needs from the CPU: each character's skin matrices, and its
+  /// contact shadow, computed and uploaded before the frame's first draw.
+  struct PanePose {
+    std::vector<std::vector<glm::mat4>> skins;
+    bool shadowed = false;
+    ShadowSquare shadow;
+    unsigned shadowTexture = 0;
+  };
   GpuMesh* upload(const std::shared_ptr<const CharacterMesh>& mesh);
   static ShadowCasters shadowCasters(const Scene& scene,
                                      const std::vector<std::vector<glm::mat4>>& skins);
-  void drawShadow(const ShadowSquare& shadow, const glm::mat4& viewProjection);
+  PanePose pose(const Scene& scene);
+  void drawShadow(const ShadowSquare& shadow, unsigned texture, const glm::mat4& viewProjection);
   /// Everything of the pane over its backdrop: shadow, characters, ghosts.
-  void drawPane(const Scene& scene, const Camera& camera, const Viewport& viewport);
+  void drawPane(const Scene& scene, const PanePose& pose, const Camera& camera,
+                const Viewport& viewport);
 
   QOpenGLExtraFunctions* gl_ = nullptr;
   std::unique_ptr<QOpenGLShaderProgram> surface_;
