@@ -175,13 +175,17 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
   auto& indices = mesh->indices_;
   for (Detail detail : {Detail::Full, Detail::Coarse}) {
     // Coarse: half the vertices around the trunk's pieces, a third around the hands'
-    // (a finger is a few pixels wide where the body is under kCoarseBelowPixels tall).
+    // (a finger is a few pixels wide where the body is under kCoarseBelowPixels tall), and
+    // caps of as few as 2 rings.
     if (detail == Detail::Coarse) {
       for (SegmentShape& shape : trunk)
         shape.around = std::max(6, shape.around / 2);
       for (auto* shapes : {&left, &right})
         for (SegmentShape& shape : *shapes)
           shape.around = std::max(5, shape.around / 3);
+      for (auto* shapes : {&trunk, &left, &right})
+        for (SegmentShape& shape : *shapes)
+          shape.fewestCapRings = 2;
     }
     Level& level = mesh->levels_[int(detail)];
     const IndexRange trunkRange = appendShapes(trunk, true, hood, minDistance, vertices, indices);

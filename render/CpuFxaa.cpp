@@ -53,42 +53,53 @@ std::uint8_t toByte(float value) {
 
 void CpuFxaa::apply(QImage& image, std::span<const FxaaPass::Region> regions) {
   if (image.format() != QImage::Format_RGBX8888) return;
-  for (const FxaaPass::Region& region : regions)
-    applyRegion(image, region);
+  // Every region is copied before any is smoothed: regions of neighbouring panes lie
+  // within each other's reach, and the GPU pass reads the unsmoothed picture too.
+  copies_.resize(regions.size());
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    copyRegion(image, regions[i], copies_[i]);
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    smoothRegion(image, copies_[i]);
 }
 
-void CpuFxaa::applyRegion(QImage& image, const FxaaPass::Region& region) {
+void CpuFxaa::copyRegion(const QImage& image, const FxaaPass::Region& region, Copy& out) {
   const int width = image.width(), height = image.height();
-  const int rx0 = std::max(region.x, 0), ry0 = std::max(region.y, 0);
-  const int rx1 = std::min(region.x + region.width, width);
-  const int ry1 = std::min(region.y + region.height, height);
-  if (rx1 <= rx0 || ry1 <= ry0) return;
-  const int rw = rx1 - rx0, rh = ry1 - ry0;
-  const int pw = rw + 2 * kMargin, ph = rh + 2 * kMargin;
-  source_.resize(std::size_t(pw) * std::size_t(ph) * 4);
-  luma_.resize(std::size_t(pw) * std::size_t(ph));
-  edges_.resize(std::size_t(rw));
-  // The copy: image columns clamped to the image, rows likewise.
-  const int copyFrom = std::max(rx0 - kMargin, 0), copyTo = std::min(rx1 + kMargin, width);
+  out.x = std::max(region.x, 0), out.y = std::max(region.y, 0);
+  out.width = std::max(std::min(region.x + region.width, width) - out.x, 0);
+  out.height = std::max(std::min(region.y + region.height, height) - out.y, 0);
+  if (out.width == 0 || out.height == 0) return;
+  const int pw = out.width + 2 * kMargin, ph = out.height + 2 * kMargin;
+  out.pixels.resize(std::size_t(pw) * std::size_t(ph) * 4);
+  out.luma.resize(std::size_t(pw) * std::size_t(ph));
+  // Image columns and rows clamped to the image, as the GPU pass's texture samples.
+  const int copyFrom = std::max(out.x - kMargin, 0);
+  const int copyTo = std::min(out.x + out.width + kMargin, width);
+  const int left = copyFrom - (out.x - kMargin); // padded columns left of the image
   for (int py = 0; py < ph; ++py) {
-    const int y = std::clamp(ry0 - kMargin + py, 0, height - 1);
+    const int y = std::clamp(out.y - kMargin + py, 0, height - 1);
     const auto* row = reinterpret_cast<const std::uint32_t*>(image.constScanLine(y));
-    auto* copy = reinterpret_cast<std::uint32_t*>(source_.data()) + std::size_t(py) * pw;
-    const int left = copyFrom - (rx0 - kMargin); // padded columns left of the image
+    auto* copy = reinterpret_cast<std::uint32_t*>(out.pixels.data()) + std::size_t(py) * pw;
     std::fill(copy, copy + left, row[0]);
     std::memcpy(copy + left, row + copyFrom, std::size_t(copyTo - copyFrom) * 4);
     std::fill(copy + left + (copyTo - copyFrom), copy + pw, row[width - 1]);
-    const std::uint8_t* bytes = source_.data() + std::size_t(py) * std::size_t(pw) * 4;
-    float* luma = luma_.data() + std::size_t(py) * std::size_t(pw);
+    const std::uint8_t* bytes = out.pixels.data() + std::size_t(py) * std::size_t(pw) * 4;
+    float* luma = out.luma.data() + std::size_t(py) * std::size_t(pw);
     for (int x = 0; x < pw; ++x)
       luma[x] = float(bytes[4 * x]) * kLumaR + float(bytes[4 * x + 1]) * kLumaG +
                 float(bytes[4 * x + 2]) * kLumaB;
   }
-  const Padded source{source_.data(), pw};
+}
+
+void CpuFxaa::smoothRegion(QImage& image, const Copy& copy) {
+  const int rx0 = copy.x, ry0 = copy.y, rw = copy.width, rh = copy.height;
+  if (rw == 0 || rh == 0) return;
+  const int pw = rw + 2 * kMargin;
+  edges_.resize(std::size_t(rw));
+  const Padded source{copy.pixels.data(), pw};
   for (int y = 0; y < rh; ++y) {
     // Rows of the padded luma: below (y - 1), this one, above (y + 1), from the first
     // column of the region.
-    const float* below = luma_.data() + std::size_t(y + kMargin - 1) * pw + kMargin;
+    const float* below = copy.luma.data() + std::size_t(y + kMargin - 1) * pw + kMargin;
     const float* here = below + pw;
     const float* above = here + pw;
     std::uint8_t* edge = edges_.data();

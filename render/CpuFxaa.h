@@ -23,11 +23,18 @@ public:
   void apply(QImage& image, std::span<const FxaaPass::Region> regions);
 
 private:
-  void applyRegion(QImage& image, const FxaaPass::Region& region);
+  /// A region clipped to the image, and its copy with a margin around it (clamp to edge,
+  /// as the GPU pass's texture samples), so that no read needs a bounds check.
+  struct Copy {
+    int x = 0, y = 0, width = 0, height = 0;
+    std::vector<std::uint8_t> pixels; ///< RGBX, (width + 2 margins) x (height + 2 margins)
+    std::vector<float> luma;          ///< of each pixel of `pixels`
+  };
+  static void copyRegion(const QImage& image, const FxaaPass::Region& region, Copy& out);
+  void smoothRegion(QImage& image, const Copy& copy);
 
-  std::vector<std::uint8_t> source_; ///< the region and its margin, before smoothing
-  std::vector<float> luma_;          ///< luma of each pixel of source_
-  std::vector<std::uint8_t> edges_;  ///< a row's edge test: 1 where FXAA blends
+  std::vector<Copy> copies_;        ///< one a region, kept between calls
+  std::vector<std::uint8_t> edges_; ///< a row's edge test: 1 where FXAA blends
 };
 
 } // namespace twh::render

@@ -15,8 +15,8 @@ namespace twh::render {
 /// Anti-aliasing as a post pass (FXAA, fxaa.frag): smooths the edges of a rendered image
 /// for a fraction of what multisampling costs on a software rasteriser. The studio's
 /// viewport uses it; exports smooth the pixels they read back with CpuFxaa, the same
-/// algorithm on the CPU (their results agree within a level, tested). Owns its GL
-/// objects: initialize() and release() with the same context current.
+/// algorithm on the CPU (tested: all but 0.2% of the smoothed pixels agree within a level). Owns
+/// its GL objects: initialize() and release() with the same context current.
 class FxaaPass {
 public:
   FxaaPass();

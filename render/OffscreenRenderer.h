@@ -74,7 +74,7 @@ private:
   };
   /// A submitted frame: its pixels to come and what its labels need.
   struct Submitted {
-    std::future<Result<QImage>> pixels; ///< from readback_, bottom row first
+    std::future<Result<QImage>> pixels; ///< from readback_, smoothed and top row first
     std::vector<Scene> scenes;
     std::vector<SceneView> views;
     std::vector<Pane> panes;

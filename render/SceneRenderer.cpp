@@ -218,13 +218,13 @@ void SceneRenderer::drawShadow(const ShadowSquare& shadow, unsigned texture,
 
 void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
   if (!gl_) return;
-  // One clear of the whole framebuffer: clearing each pane's own part instead is a
-  // scissored clear, which Mesa draws as a quad (on llvmpipe a pass over every pixel).
   // The CPU's share of every pane first: on llvmpipe the backdrop's copy below waits for
   // the rasteriser to finish the frame before, and this work overlaps that.
   std::vector<PanePose> poses;
   for (const PaneDraw& pane : panes)
     poses.push_back(pose(*pane.scene));
+  // One clear of the whole framebuffer: clearing each pane's own part instead is a
+  // scissored clear, which Mesa draws as a quad (on llvmpipe a pass over every pixel).
   gl_->glDisable(GL_SCISSOR_TEST);
   gl_->glDepthMask(GL_TRUE);
   gl_->glClear(GL_DEPTH_BUFFER_BIT);

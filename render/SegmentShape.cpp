@@ -9,9 +9,9 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 /// Rings of a cap: a third of the vertices around (small pieces, such as finger
-/// segments, are drawn with few vertices around and need fewer rings), 2 to 7.
-int capRings(int around) {
-  return std::clamp(around / 3, 2, 7);
+/// segments, are drawn with few vertices around and need fewer rings), up to 7.
+int capRings(const SegmentShape& shape) {
+  return std::clamp(shape.around / 3, shape.fewestCapRings, 7);
 }
 
 /// A unit axis and two unit directions perpendicular to it, the first as close to `hint`
@@ -43,7 +43,7 @@ void tessellateSegment(const SegmentShape& shape, std::vector<glm::vec3>& positi
   const int bodyRings = std::clamp(int(std::ceil(length / std::max(meanRadius, 1e-3f))) + 1, 2, 12);
   const float slope = length > 1e-6f ? -0.5f * ((r1.x + r1.y) - (r0.x + r0.y)) / length : 0.0f;
 
-  const int capRingCount = capRings(shape.around);
+  const int capRingCount = capRings(shape);
   const auto base = unsigned(positions.size());
   int rings = 0;
   // One ring: `along` from `start` on the axis, section radii `radius` scaled by `scale`;

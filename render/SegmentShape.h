@@ -22,7 +22,8 @@ struct SegmentShape {
   float startCap = 1.0f; ///< axial length of the cap at `start`
   float endCap = 1.0f;
   glm::vec3 widthHint{1.0f, 0.0f, 0.0f};
-  int around = 20; ///< vertices around a ring
+  int around = 20;        ///< vertices around a ring
+  int fewestCapRings = 4; ///< a cap has a third of `around` rings, this many to 7
   HandSide hand = HandSide::None;
 };
 

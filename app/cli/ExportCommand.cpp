@@ -215,21 +215,30 @@ int runExport(const std::vector<std::string>& args) {
     if (auto failed = synthesize(model, *cmd.value("bvh"), cmd.value("wav"), models.back()))
       return failUsage(*failed);
   }
-  // The takes load on another thread while the display, Qt and the renderer start (each
-  // ~0.2 s; the four takes of a grid ~0.3 s).
+  // Unreadable inputs are refused before a display is started (which may take seconds).
+  std::vector<std::string> inputs{*cmd.value("bvh")};
+  if (cmd.has("wav")) inputs.push_back(*cmd.value("wav"));
+  for (const fs::path& model : models)
+    inputs.push_back(model.string());
+  for (const std::string& path : inputs)
+    if (::access(path.c_str(), R_OK) != 0)
+      return failUsage(Error{path, 0, std::string("cannot open: ") + std::strerror(errno)}.text());
+
+  auto session = startGuiSession();
+  if (!session) return 2;
+  // The takes load on another thread while the renderer starts (~0.3 s for the four of a
+  // grid, ~0.2 s). Started after the session: that sets the environment (DISPLAY) and the
+  // locale, which a thread running meanwhile must not race with.
   auto loading = std::async(std::launch::async, [&] {
     return exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models);
   });
-  auto session = startGuiSession();
-  std::optional<Result<std::unique_ptr<render::OffscreenRenderer>>> renderer;
-  if (session) renderer = render::OffscreenRenderer::create(settings.samples, settings.fxaa);
+  auto renderer = render::OffscreenRenderer::create(settings.samples, settings.fxaa);
   auto input = loading.get();
   if (!input) return failUsage(input.error().text());
   if (annotations) input->annotations = std::move(*annotations);
   if (auto range = exporter::validateExport(*input, settings); !range)
     return failUsage(range.error().text());
-  if (!session) return 2;
-  if (!*renderer) return failUsage(renderer->error().text());
+  if (!renderer) return failUsage(renderer.error().text());
   exporter::ExportControl control;
   control.cancel = &interrupted;
   const bool terminal = ::isatty(STDERR_FILENO);
@@ -239,7 +248,7 @@ int runExport(const std::vector<std::string>& args) {
     };
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
-  auto summary = exporter::exportClip(*input, settings, *renderer->value(), control);
+  auto summary = exporter::exportClip(*input, settings, *renderer.value(), control);
   if (terminal) std::fprintf(stderr, "\n");
   if (!summary) return failUsage(summary.error().text());
   std::printf("wrote %s: %zu frames, %.3f s at %g fps, %dx%d, %s, in %.2f s (%.2fx real time)\n",

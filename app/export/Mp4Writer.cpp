@@ -93,8 +93,9 @@ Result<Done> Mp4Writer::openVideo(const Mp4Format& format) {
   video_->framerate = rate;
   video_->time_base = av_inv_q(rate);
   video_->gop_size = std::max(1, int(std::lround(2.0 * format.fps)));
-  // libyuv converts with BT.601's matrix (limited range), so the stream says so; the
-  // primaries and transfer are sRGB's, i.e. BT.709's.
+  // libyuv converts with BT.601's matrix (limited range), so the stream says so. The
+  // primaries are sRGB's, i.e. BT.709's; the transfer is tagged BT.709, the usual tag for
+  // sRGB video (sRGB's own curve, IEC 61966-2-1, is not what players expect).
   video_->color_range = AVCOL_RANGE_MPEG;
   video_->colorspace = AVCOL_SPC_SMPTE170M;
   video_->color_primaries = AVCOL_PRI_BT709;

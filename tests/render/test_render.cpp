@@ -12,6 +12,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFramebufferObject>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 
@@ -401,10 +402,13 @@ TEST_CASE("the export's FXAA on the CPU gives the pixels of the studio's GPU pas
   const QImage aliased =
       plain.value()->render(scene, Layout::Single, {&view, 1}, kWidth, kHeight).value().mirrored();
   REQUIRE(aliased.format() == QImage::Format_RGBX8888);
-  const FxaaPass::Region whole{0, 0, kWidth, kHeight};
+  // Two regions 2 px apart through the middle of the character (as neighbouring panes'),
+  // the second off the origin and reaching past the image.
+  const std::array<FxaaPass::Region, 2> regions{
+      {{0, 0, kWidth / 2 - 1, kHeight}, {kWidth / 2 + 1, 20, kWidth / 2 + 40, kHeight - 20}}};
 
   QImage onCpu = aliased;
-  CpuFxaa().apply(onCpu, {&whole, 1});
+  CpuFxaa().apply(onCpu, regions);
 
   QOpenGLContext context;
   QSurfaceFormat format;
@@ -431,7 +435,7 @@ TEST_CASE("the export's FXAA on the CPU gives the pixels of the studio's GPU pas
     REQUIRE(target.bind());
     FxaaPass pass;
     REQUIRE(pass.initialize(gl).ok());
-    pass.apply(texture, kWidth, kHeight, {&whole, 1});
+    pass.apply(texture, kWidth, kHeight, regions);
     gl.glPixelStorei(GL_PACK_ALIGNMENT, 4);
     gl.glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, onGpu.bits());
     pass.release();
@@ -440,15 +444,33 @@ TEST_CASE("the export's FXAA on the CPU gives the pixels of the studio's GPU pas
   }
   context.doneCurrent();
 
-  long changed = 0, apart = 0;
+  // The GPU pass draws only the regions (the rest of its target is undefined); outside
+  // them the CPU must leave the picture as drawn.
+  long changed = 0, apart = 0, outside = 0;
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) {
       const QRgb drawn = aliased.pixel(x, y), cpu = onCpu.pixel(x, y), gpu = onGpu.pixel(x, y);
+      if (std::none_of(regions.begin(), regions.end(), [&](const FxaaPass::Region& r) {
+            return x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height;
+          })) {
+        outside += cpu != drawn;
+        continue;
+      }
       changed += cpu != drawn;
       apart += std::max({std::abs(qRed(cpu) - qRed(gpu)), std::abs(qGreen(cpu) - qGreen(gpu)),
                          std::abs(qBlue(cpu) - qBlue(gpu))}) > 1;
     }
   INFO("smoothed " << changed << " pixels, " << apart << " more than a level from the GPU's");
   CHECK(changed > 500);
-  CHECK(apart <= changed / 200);
+  CHECK(apart <= changed / 500);
+  CHECK(outside == 0);
+  // Each region reads the picture as it was before the call, not its neighbour's result.
+  QImage firstAlone = aliased, secondAlone = aliased;
+  CpuFxaa().apply(firstAlone, {&regions[0], 1});
+  CpuFxaa().apply(secondAlone, {&regions[1], 1});
+  long unlikeAlone = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      unlikeAlone += onCpu.pixel(x, y) != (x < kWidth / 2 ? firstAlone : secondAlone).pixel(x, y);
+  CHECK(unlikeAlone == 0);
 }
