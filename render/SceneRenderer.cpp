@@ -220,9 +220,19 @@ void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
   if (!gl_) return;
   // The CPU's share of every pane first: on llvmpipe the backdrop's copy below waits for
   // the rasteriser to finish the frame before, and this work overlaps that.
+  // Panes showing one scene through several cameras share its pose.
   std::vector<PanePose> poses;
-  for (const PaneDraw& pane : panes)
-    poses.push_back(pose(*pane.scene));
+  std::vector<std::size_t> poseOf(panes.size());
+  for (std::size_t i = 0; i < panes.size(); ++i) {
+    const auto same = std::find_if(panes.begin(), panes.begin() + std::ptrdiff_t(i),
+                                   [&](const PaneDraw& p) { return p.scene == panes[i].scene; });
+    if (same != panes.begin() + std::ptrdiff_t(i)) {
+      poseOf[i] = poseOf[std::size_t(same - panes.begin())];
+      continue;
+    }
+    poseOf[i] = poses.size();
+    poses.push_back(pose(*panes[i].scene));
+  }
   // One clear of the whole framebuffer: clearing each pane's own part instead is a
   // scissored clear, which Mesa draws as a quad (on llvmpipe a pass over every pixel).
   gl_->glDisable(GL_SCISSOR_TEST);
@@ -242,7 +252,7 @@ void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
   }
   backdrop_.draw(backdrops);
   for (std::size_t i = 0; i < panes.size(); ++i)
-    drawPane(*panes[i].scene, poses[i], panes[i].camera, panes[i].viewport);
+    drawPane(*panes[i].scene, poses[poseOf[i]], panes[i].camera, panes[i].viewport);
 }
 
 void SceneRenderer::drawPane(const Scene& scene, const PanePose& pose, const Camera& camera,
