@@ -6,6 +6,7 @@ add_executable(twh
   cli/BenchBvhCommand.cpp
   cli/DemoCommand.cpp
   cli/InfoCommand.cpp
+  cli/SkeletonCommand.cpp
   cli/PoseCommand.cpp
   cli/ScanCommand.cpp
   cli/FeaturesCommand.cpp

@@ -14,4 +14,14 @@ std::optional<BvhFile> loadBvhOrReport(const std::string& path) {
   return std::move(file.value());
 }
 
+std::optional<SkeletonRoles> loadRolesOrReport(const Skeleton& skeleton, const std::string& bvhPath,
+                                               const std::string& rolesFile) {
+  auto roles = loadJointRoles(skeleton, bvhPath, rolesFile);
+  if (!roles) {
+    std::cerr << "twh: " << roles.error().text() << "\n";
+    return std::nullopt;
+  }
+  return std::move(roles.value());
+}
+
 } // namespace twh::cli

@@ -15,6 +15,7 @@ struct Command {
 };
 
 int runInfo(const std::vector<std::string>& args);
+int runSkeleton(const std::vector<std::string>& args);
 int runPose(const std::vector<std::string>& args);
 int runScan(const std::vector<std::string>& args);
 int runDemo(const std::vector<std::string>& args);

@@ -8,6 +8,7 @@ namespace {
 
 constexpr std::array kCommands = {
     twh::cli::Command{"info", "summary of a BVH file (joints, frames, fps, fingers)", twh::cli::runInfo},
+    twh::cli::Command{"skeleton", "what each joint is (role, side, finger) and where the body stands", twh::cli::runSkeleton},
     twh::cli::Command{"pose", "world position of every joint at one frame", twh::cli::runPose},
     twh::cli::Command{"scan", "pair the BVH and WAV files of the takes in a folder", twh::cli::runScan},
     twh::cli::Command{"features", "GeMAPS loudness and alpha ratio of an audio file as CSV", twh::cli::runFeatures},
