@@ -29,17 +29,16 @@ TwhFingerJoints findTwhFingerJoints(const Skeleton& skeleton) {
   return joints;
 }
 
-FingerStatus detectFingers(const Motion& motion) {
+FingerStatus detectFingers(const Motion& motion, const SkeletonRoles& roles) {
   FingerStatus status;
-  const TwhFingerJoints joints = findTwhFingerJoints(motion.skeleton);
-  status.present = joints.complete();
-  if (!status.present || motion.frameCount == 0) return status;
+  const std::vector<int> joints = roles.fingerJoints();
+  status.jointCount = joints.size();
+  if (!status.present() || motion.frameCount == 0) return status;
   std::vector<std::int32_t> columns;
-  for (const auto& hand : {joints.left, joints.right})
-    for (int j : hand) {
-      const JointSampling& s = motion.skeleton.sampling[std::size_t(j)];
-      for (std::uint8_t r = 0; r < s.rotationCount; ++r) columns.push_back(s.rotationIndex[r]);
-    }
+  for (int j : joints) {
+    const JointSampling& s = motion.skeleton.sampling[std::size_t(j)];
+    for (std::uint8_t r = 0; r < s.rotationCount; ++r) columns.push_back(s.rotationIndex[r]);
+  }
   std::vector<double> low(columns.size()), high(columns.size());
   const auto first = motion.frame(0);
   for (std::size_t c = 0; c < columns.size(); ++c) low[c] = high[c] = first[std::size_t(columns[c])];
@@ -54,5 +53,7 @@ FingerStatus detectFingers(const Motion& motion) {
   for (std::size_t c = 0; c < columns.size(); ++c) status.rangeDegrees = std::max(status.rangeDegrees, high[c] - low[c]);
   return status;
 }
+
+FingerStatus detectFingers(const Motion& motion) { return detectFingers(motion, inferJointRoles(motion.skeleton)); }
 
 } // namespace twh

@@ -211,9 +211,9 @@ double groundHeight(const Motion& motion, const SkeletonRoles& roles) {
   for (int j : feet) isFoot[std::size_t(j)] = 1;
   // Tip joints beyond the toes (`LeftToe_End`) are points of the foot too.
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j)
-    if (const int parent = skeleton.parents[j]; parent >= 0 && isFoot[std::size_t(parent)] == 1) isFoot[j] = 2;
-  for (std::size_t j = 0; j < skeleton.jointCount(); ++j)
-    if (isFoot[j]) needed[j] = 1;
+    if (const int parent = skeleton.parents[j];
+        parent >= 0 && std::find(feet.begin(), feet.end(), parent) != feet.end())
+      isFoot[j] = needed[j] = 1;
   // At most ~2,000 frames spread over the take: a percentile needs no more.
   const std::size_t step = std::max<std::size_t>(1, motion.frameCount / 2000);
   std::vector<double> lowest;
@@ -234,7 +234,10 @@ double groundHeight(const Motion& motion, const SkeletonRoles& roles) {
   // The 5th percentile: feet lifted in a step or a glitch below the floor do not move it.
   const std::size_t at = std::size_t(0.05 * double(lowest.size() - 1));
   std::nth_element(lowest.begin(), lowest.begin() + std::ptrdiff_t(at), lowest.end());
-  return lowest[at];
+  // A bind pose whose lowest point lies just under the feet marks the ground itself (TWH's
+  // body_world at 0, with position channels equal to the OFFSETs): it stands.
+  const double bind = bindFloor(skeleton, roles.up);
+  return bind <= lowest[at] && lowest[at] - bind <= 2.0 * roles.unitPerCm ? bind : lowest[at];
 }
 
 } // namespace twh

@@ -309,7 +309,7 @@ std::vector<double> distancesTo(const Tree& tree, const std::vector<int>& path, 
 /// Roles of the arm joints between the chest and the hand (exclusive), from the names where
 /// they read as an arm in order (clavicles, one upper arm, one forearm, twists after the
 /// upper arm), else from the limb's proportions.
-void classifyArm(Builder& b, const std::vector<int>& path, int hand, BodySide side) {
+void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& handAt, BodySide side) {
   const Tree& tree = b.tree;
   // Names: a Shoulder is the clavicle when an upper arm follows, the upper arm after a collar.
   std::vector<JointRole> named;
@@ -338,7 +338,7 @@ void classifyArm(Builder& b, const std::vector<int>& path, int hand, BodySide si
   // Proportions: the elbow a forearm's length (0.15 of the body) before the hand, the
   // shoulder an upper arm's length (0.165) before the elbow; coincident joints are twists.
   std::vector<JointRole> measured(path.size(), JointRole::Twist);
-  const std::vector<double> toHand = distancesTo(tree, path, tree.position[std::size_t(hand)]);
+  const std::vector<double> toHand = distancesTo(tree, path, handAt);
   std::vector<int> candidates;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (i == 0 || !tree.coincident(path[i])) candidates.push_back(int(i));
@@ -428,7 +428,8 @@ void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side, std::a
 
 /// The joint of an arm branch that is the hand: the first one past the shoulder with two
 /// or more multi-joint child chains, else the first far enough out with two or more
-/// children, else the end of the arm (before a tip marker).
+/// children, else the end of the arm (before a tip marker); -1 for an arm that ends in a
+/// forearm. `path` gets the arm's joints before the hand.
 int findHand(const Tree& tree, int armStart, std::vector<int>& path) {
   path.clear();
   int j = armStart;
@@ -455,6 +456,11 @@ int findHand(const Tree& tree, int armStart, std::vector<int>& path) {
     const int hand = path.back();
     path.pop_back();
     return hand;
+  }
+  // An End Site longer than a hand ends a forearm: this arm has no hand.
+  if (tree.endSite[std::size_t(j)] >= 0.1 * tree.size) {
+    path.push_back(j);
+    return -1;
   }
   return j;
 }
@@ -798,11 +804,13 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
     std::vector<int> path;
     const int hand = findHand(tree, arms[a], path);
     const BodySide side = armSides[a];
-    b.set(hand, JointRole::Hand, side);
-    classifyArm(b, path, hand, side);
+    classifyArm(b, path, hand >= 0 ? tree.position[std::size_t(hand)] : tree.farthest[std::size_t(path.back())], side);
     for (std::size_t i = 0; i < path.size(); ++i)
       b.sideBranches(path[i], {i + 1 < path.size() ? path[i + 1] : hand}, side);
-    classifyFingers(b, hand, side);
+    if (hand >= 0) {
+      b.set(hand, JointRole::Hand, side);
+      classifyFingers(b, hand, side);
+    }
     trunkKeep.push_back(arms[a]);
   }
   if (chest >= 0) b.sideBranches(chest, trunkKeep, BodySide::Center);

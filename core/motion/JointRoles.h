@@ -118,8 +118,9 @@ Result<SkeletonRoles> loadJointRoles(const Skeleton& skeleton, const std::string
 
 /// The ground height (along roles.up, file units): a low percentile of the lowest foot or
 /// toe point (joints and their end sites) over the frames, so one bad frame does not move
-/// it. A skeleton without feet, or a motion without frames, stands on its bind pose's
-/// lowest point.
+/// it; the bind pose's lowest point where it lies at most 2 cm below that (it marks the
+/// ground: TWH's body_world). A skeleton without feet, or a motion without frames, stands
+/// on its bind pose's lowest point.
 double groundHeight(const Motion& motion, const SkeletonRoles& roles);
 
 /// The lowest point of the bind pose (OFFSETs alone) along `up`.

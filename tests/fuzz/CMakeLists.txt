@@ -11,6 +11,9 @@ function(twh_add_fuzzer name)
 endfunction()
 
 twh_add_fuzzer(fuzz_bvh SOURCES fuzz_bvh.cpp LIBS twh_motion)
+twh_add_fuzzer(fuzz_roles SOURCES fuzz_roles.cpp LIBS twh_motion)
+target_compile_definitions(fuzz_roles PRIVATE
+  TWH_ROLES_SKELETON="${PROJECT_SOURCE_DIR}/tests/data/bvh/families/mixamo.bvh")
 twh_add_fuzzer(fuzz_json SOURCES fuzz_json.cpp LIBS twh_annotations)
 twh_add_fuzzer(fuzz_eaf SOURCES fuzz_eaf.cpp LIBS twh_annotations)
 twh_add_fuzzer(fuzz_textgrid SOURCES fuzz_textgrid.cpp LIBS twh_annotations)

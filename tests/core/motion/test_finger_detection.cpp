@@ -42,9 +42,9 @@ TEST_CASE("TWH finger joints are found by name though the hands list them differ
 TEST_CASE("a take has fingers only when the finger joints move") {
   CHECK(detectFingers(twoFrameTake(25.0)).hasFingers());
   const FingerStatus still = detectFingers(twoFrameTake(0.0));
-  CHECK(still.present);
+  CHECK(still.present());
   CHECK_FALSE(still.hasFingers());
   auto other = readBvh(std::string(TWH_TEST_DATA) + "/bvh/cmu_style_xyz.bvh");
   REQUIRE(other.ok());
-  CHECK_FALSE(detectFingers(other->motion).present);
+  CHECK_FALSE(detectFingers(other->motion).present());
 }

@@ -213,7 +213,7 @@ TEST_CASE("fingers move in a hasFingers take and stay fixed in a noFingers take"
   const Motion fixed = generateDemoMotion(options);
   CHECK(detectFingers(moving).hasFingers());
   CHECK_FALSE(detectFingers(fixed).hasFingers());
-  CHECK(detectFingers(fixed).present);
+  CHECK(detectFingers(fixed).present());
 
   const TwhFingerJoints joints = findTwhFingerJoints(moving.skeleton);
   for (const auto& hand : {joints.left, joints.right})
