@@ -1,13 +1,16 @@
 #pragma once
 
-#include <string_view>
+#include "core/motion/JointRoles.h"
+#include "core/motion/Skeleton.h"
+
+#include <vector>
 
 namespace twh::render {
 
-/// What a joint is in a human body, recognised from its name (TWH, Mixamo, CMU and
-/// most mocap naming schemes): it decides the shape the body mesh gives the joint's bone.
-/// Face joints (eyes, jaw, teeth, tongue), helpers (navel, deltoid markers) and the world
-/// root get no geometry of their own: Skipped.
+/// The shape the body mesh gives a joint's bone, from the joint's role (core/motion/JointRoles):
+/// twists take the part of the limb they roll (Wrist before the hand), tip markers the part
+/// of the chain they end (a head top is Head, a finger tip its finger). Face joints, other
+/// markers and the joints above the pelvis (a world root) get no geometry: Skipped.
 enum class BodyPart {
   Skipped,
   Hips,
@@ -31,8 +34,8 @@ enum class BodyPart {
   Other,
 };
 
-/// Classifies a joint name, case-insensitively; unknown names are Other.
-BodyPart classifyJoint(std::string_view name);
+/// The part of every joint of `skeleton`, whose roles are `roles`.
+std::vector<BodyPart> bodyParts(const Skeleton& skeleton, const SkeletonRoles& roles);
 
 /// Whether the part is one of the five fingers.
 inline bool isFinger(BodyPart part) {

@@ -1,7 +1,5 @@
 #include "render/BodyShapes.h"
 
-#include "render/BodyParts.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +12,7 @@ constexpr float kAdultHeight = 172.0f;
 
 struct Context {
   const Skeleton& skeleton;
+  const SkeletonRoles& roles;
   const BindPositions& bind;
   const BodyFrame& frame;
   std::vector<BodyPart> parts;
@@ -27,6 +26,8 @@ glm::vec3 joint(const Context& context, int j) {
 }
 
 HandSide sideOf(const Context& context, int j) {
+  const BodySide side = context.roles.joints[std::size_t(j)].side;
+  if (side != BodySide::Center) return side == BodySide::Left ? HandSide::Left : HandSide::Right;
   const glm::vec3 centre = joint(context, 0);
   return glm::dot(joint(context, j) - centre, context.frame.left) >= 0.0f ? HandSide::Left
                                                                           : HandSide::Right;
@@ -146,10 +147,16 @@ void addHead(const Context& context, int j, std::vector<SegmentShape>& out) {
 
 void addPelvis(const Context& context, int j, std::vector<SegmentShape>& out) {
   const float u = context.frame.unit;
+  // The thighs hanging from the pelvis, also through zero-length helpers (CMU's LHipJoint).
   glm::vec3 hips{0.0f};
   int thighs = 0;
-  for (int c : context.skeleton.children(j))
-    if (context.parts[std::size_t(c)] == BodyPart::Thigh) hips += joint(context, c), ++thighs;
+  for (std::size_t k = std::size_t(j) + 1; k < context.skeleton.jointCount(); ++k) {
+    if (context.parts[k] != BodyPart::Thigh) continue;
+    int above = context.skeleton.parents[k];
+    while (above >= 0 && context.parts[std::size_t(above)] == BodyPart::Skipped)
+      above = context.skeleton.parents[std::size_t(above)];
+    if (above == j) hips += joint(context, int(k)), ++thighs;
+  }
   const glm::vec3 top = joint(context, j) + context.frame.up * (1.0f * u);
   const glm::vec3 bottom = thighs ? hips / float(thighs) : top - context.frame.up * (8.0f * u);
   // On the torso's front-to-back line, so that belly and hips join without a step.
@@ -282,9 +289,13 @@ void addLimb(const Context& context, int j, int child, glm::vec3 end,
     out.push_back(tube(j, calf, end, {5.2f * u, 5.6f * u}, {3.3f * u, 3.5f * u}, side));
     return;
   }
-  case BodyPart::Toe:
-    out.push_back(tube(j, start, end, {3.8f * u, 1.6f * u}, {3.4f * u, 1.4f * u}, side));
+  case BodyPart::Toe: {
+    // Toe joints lie on the sole (the tip touches the ground): the toes sit on top of them.
+    const glm::vec3 up = context.frame.up;
+    out.push_back(tube(j, start + up * (1.6f * u), end + up * (1.4f * u), {3.8f * u, 1.6f * u},
+                       {3.4f * u, 1.4f * u}, side));
     return;
+  }
   default: {
     const float r = std::clamp(0.12f * length, 0.6f * u, 6.0f * u);
     out.push_back(tube(j, start, end, {r, r}, {0.8f * r, 0.8f * r}, side));
@@ -293,10 +304,9 @@ void addLimb(const Context& context, int j, int child, glm::vec3 end,
   }
 }
 
-Context makeContext(const Skeleton& skeleton, const BindPositions& bind, const BodyFrame& frame) {
-  Context context{skeleton, bind, frame, {}, 0.0f, 0.0f};
-  for (const std::string& name : skeleton.names)
-    context.parts.push_back(classifyJoint(name));
+Context makeContext(const Skeleton& skeleton, const SkeletonRoles& roles, const BindPositions& bind,
+                    const BodyFrame& frame) {
+  Context context{skeleton, roles, bind, frame, bodyParts(skeleton, roles), 0.0f, 0.0f};
   float top = frame.floor;
   for (const glm::vec3& p : bind.joints)
     top = std::max(top, glm::dot(p, frame.up));
@@ -333,32 +343,37 @@ BindPositions bindPositions(const Skeleton& skeleton) {
   return bind;
 }
 
-BodyFrame bodyFrame(const Skeleton& skeleton, const BindPositions& bind) {
+BodyFrame bodyFrame(const Skeleton& skeleton, const SkeletonRoles& roles, const BindPositions& bind,
+                    double floor) {
   BodyFrame frame;
+  frame.floor = float(floor);
   float low = bind.joints.empty() ? 0.0f : bind.joints.front().y;
   float high = low;
   for (const auto* list : {&bind.joints, &bind.endSites})
     for (const glm::vec3& p : *list)
       low = std::min(low, p.y), high = std::max(high, p.y);
-  frame.floor = low;
-  frame.unit = std::max(high - low, 1e-6f) / kAdultHeight;
+  const bool wholeBody =
+      roles.head >= 0 && (!roles.feet[kLeft].empty() || !roles.feet[kRight].empty());
+  frame.unit = wholeBody ? std::max(high - low, 1e-6f) / kAdultHeight : float(roles.unitPerCm);
+  // Along the feet (ankle to toes) in the bind pose's own floats; the roles' forward without feet.
   glm::vec3 toes{0.0f};
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j) {
-    if (classifyJoint(skeleton.names[j]) != BodyPart::Foot) continue;
+    if (roles.joints[j].role != JointRole::Foot) continue;
     for (std::size_t e = 0; e < skeleton.endSites.size(); ++e)
       if (skeleton.endSites[e].parent == int(j)) toes += bind.endSites[e] - bind.joints[j];
     for (int c : skeleton.children(int(j)))
       toes += bind.joints[std::size_t(c)] - bind.joints[j];
   }
+  if (glm::length(toes) < 1e-4f) toes = glm::vec3(roles.forward);
   toes.y = 0.0f;
   if (glm::length(toes) > 1e-4f) frame.forward = glm::normalize(toes);
   frame.left = glm::normalize(glm::cross(frame.up, frame.forward));
   return frame;
 }
 
-std::vector<SegmentShape> bodyShapes(const Skeleton& skeleton, const BindPositions& bind,
-                                     const BodyFrame& frame) {
-  const Context context = makeContext(skeleton, bind, frame);
+std::vector<SegmentShape> bodyShapes(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                     const BindPositions& bind, const BodyFrame& frame) {
+  const Context context = makeContext(skeleton, roles, bind, frame);
   std::vector<SegmentShape> out;
   for (std::size_t jj = 0; jj < skeleton.jointCount(); ++jj) {
     const int j = int(jj);
@@ -397,9 +412,9 @@ std::vector<SegmentShape> bodyShapes(const Skeleton& skeleton, const BindPositio
   return out;
 }
 
-std::vector<SegmentShape> skeletonShapes(const Skeleton& skeleton, const BindPositions& bind,
-                                         const BodyFrame& frame) {
-  const Context context = makeContext(skeleton, bind, frame);
+std::vector<SegmentShape> skeletonShapes(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                         const BindPositions& bind, const BodyFrame& frame) {
+  const Context context = makeContext(skeleton, roles, bind, frame);
   const float u = frame.unit;
   std::vector<SegmentShape> out;
   auto drawn = [&](int j) { return context.parts[std::size_t(j)] != BodyPart::Skipped; };

@@ -1,6 +1,8 @@
 #pragma once
 
+#include "core/motion/JointRoles.h"
 #include "core/motion/Skeleton.h"
+#include "render/BodyParts.h"
 #include "render/SegmentShape.h"
 
 #include <glm/vec3.hpp>
@@ -9,8 +11,9 @@
 
 namespace twh::render {
 
-/// Where a skeleton stands at its bind pose: the floor height, which way it faces, and
-/// its size in file units per centimetre of an adult of 172 cm (1 for TWH's centimetres).
+/// Where a skeleton stands: the floor height (from the feet over the take), which way it
+/// faces at its bind pose, and its size in file units per centimetre of an adult of 172 cm
+/// (1 for TWH's centimetres).
 struct BodyFrame {
   glm::vec3 up{0.0f, 1.0f, 0.0f};
   glm::vec3 forward{0.0f, 0.0f, 1.0f};
@@ -28,20 +31,22 @@ struct BindPositions {
 /// Joint positions with every rotation zero and every joint at its OFFSET (the BVH bind).
 BindPositions bindPositions(const Skeleton& skeleton);
 
-/// Faces the body toward the feet (ankle to toe, averaged), +Z when it has no feet; the
-/// unit from the height of the bind pose; the floor at the lowest joint or end site.
-BodyFrame bodyFrame(const Skeleton& skeleton, const BindPositions& bind);
+/// The frame of a body standing on `floor` (groundHeight of its take): facing along its
+/// feet (the roles' forward without feet), its unit from the bind pose's height. Y is up:
+/// the renderer's floor is horizontal.
+BodyFrame bodyFrame(const Skeleton& skeleton, const SkeletonRoles& roles, const BindPositions& bind,
+                    double floor);
 
-/// The pieces of a person shaped from the skeleton's joint names and bind positions:
+/// The pieces of a person shaped from the skeleton's body parts and bind positions:
 /// pelvis, torso, neck, head with a nose, shoulders, arms, palms, every finger segment,
-/// legs and feet. Joints of unknown names get a tube proportional to their length; face
+/// legs and feet. Joints of unknown parts get a tube proportional to their length; face
 /// joints and helpers get nothing.
-std::vector<SegmentShape> bodyShapes(const Skeleton& skeleton, const BindPositions& bind,
-                                     const BodyFrame& frame);
+std::vector<SegmentShape> bodyShapes(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                     const BindPositions& bind, const BodyFrame& frame);
 
 /// The skeleton view: a four-sided tapered bone from every drawn joint to each child and
 /// end site, and a ball at every drawn joint.
-std::vector<SegmentShape> skeletonShapes(const Skeleton& skeleton, const BindPositions& bind,
-                                         const BodyFrame& frame);
+std::vector<SegmentShape> skeletonShapes(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                         const BindPositions& bind, const BodyFrame& frame);
 
 } // namespace twh::render

@@ -116,35 +116,23 @@ IndexRange appendShapes(const std::vector<SegmentShape>& shapes, bool smooth,
   return range;
 }
 
-Landmarks findLandmarks(const Skeleton& skeleton, const BodyFrame& frame,
-                        const BindPositions& bind) {
+Landmarks findLandmarks(const SkeletonRoles& roles) {
   Landmarks landmarks;
-  std::vector<BodyPart> parts;
-  for (const std::string& name : skeleton.names)
-    parts.push_back(classifyJoint(name));
-  const auto hips = std::find(parts.begin(), parts.end(), BodyPart::Hips);
-  landmarks.hips = hips == parts.end() ? 0 : int(hips - parts.begin());
-  for (std::size_t j = 0; j < parts.size(); ++j) {
-    if (parts[j] != BodyPart::Hand) continue;
-    const bool left =
-        glm::dot(bind.joints[j] - bind.joints[std::size_t(landmarks.hips)], frame.left) >= 0.0f;
-    std::vector<int>& hand = left ? landmarks.leftHand : landmarks.rightHand;
-    if (!hand.empty()) continue;
-    std::vector<int> pending{int(j)};
-    while (!pending.empty()) {
-      const int k = pending.back();
-      pending.pop_back();
-      hand.push_back(k);
-      for (int c : skeleton.children(k))
-        if (isFinger(parts[std::size_t(c)])) pending.push_back(c);
-    }
+  landmarks.hips = std::max(roles.pelvis, 0);
+  for (std::size_t side : {kLeft, kRight}) {
+    std::vector<int>& hand = side == kLeft ? landmarks.leftHand : landmarks.rightHand;
+    if (roles.hands[side] < 0) continue;
+    hand.push_back(roles.hands[side]);
+    for (const auto& finger : roles.fingers[side])
+      hand.insert(hand.end(), finger.begin(), finger.end());
   }
   return landmarks;
 }
 
 } // namespace
 
-Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton& skeleton) {
+Result<std::shared_ptr<const CharacterMesh>>
+CharacterMesh::build(const Skeleton& skeleton, const SkeletonRoles& roles, double floor) {
   if (skeleton.jointCount() == 0) return Error{"", 0, "the skeleton has no joints"};
   if (skeleton.jointCount() > kMaxBones)
     return Error{"", 0,
@@ -152,12 +140,12 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
                      " joints; the renderer draws at most " + std::to_string(kMaxBones)};
   auto mesh = std::make_shared<CharacterMesh>();
   mesh->bind_ = bindPositions(skeleton);
-  mesh->frame_ = bodyFrame(skeleton, mesh->bind_);
-  mesh->landmarks_ = findLandmarks(skeleton, mesh->frame_, mesh->bind_);
+  mesh->frame_ = bodyFrame(skeleton, roles, mesh->bind_, floor);
+  mesh->landmarks_ = findLandmarks(roles);
   for (const glm::vec3& p : mesh->bind_.joints)
     mesh->inverseBind_.push_back(glm::translate(glm::dmat4(1.0), -glm::dvec3(p)));
 
-  const std::vector<SegmentShape> body = bodyShapes(skeleton, mesh->bind_, mesh->frame_);
+  const std::vector<SegmentShape> body = bodyShapes(skeleton, roles, mesh->bind_, mesh->frame_);
   std::vector<SegmentShape> trunk, left, right;
   for (const SegmentShape& shape : body) {
     (shape.hand == HandSide::Left    ? left
@@ -194,13 +182,15 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
     level.body = {trunkRange.first,
                   trunkRange.count + level.leftHand.count + level.rightHand.count};
   }
-  mesh->skeleton_ = appendShapes(skeletonShapes(skeleton, mesh->bind_, mesh->frame_), false, hood,
-                                 minDistance, vertices, indices);
+  mesh->skeleton_ = appendShapes(skeletonShapes(skeleton, roles, mesh->bind_, mesh->frame_), false,
+                                 hood, minDistance, vertices, indices);
   mesh->measureSurfaceReach();
   return std::shared_ptr<const CharacterMesh>(std::move(mesh));
 }
 
 Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton& skeleton,
+                                                                  const SkeletonRoles& roles,
+                                                                  double floor,
                                                                   const ImportedBody& body) {
   if (body.modelToBind.size() != skeleton.jointCount())
     return Error{"", 0,
@@ -217,7 +207,7 @@ Result<std::shared_ptr<const CharacterMesh>> CharacterMesh::build(const Skeleton
       return Error{"", 0,
                    "an imported triangle names vertex " + std::to_string(index) + " of " +
                        std::to_string(body.vertices.size())};
-  auto generated = build(skeleton);
+  auto generated = build(skeleton, roles, floor);
   if (!generated) return generated.error();
   auto mesh = std::make_shared<CharacterMesh>(*generated.value());
   std::vector<glm::dmat4> bindToModel;

@@ -39,8 +39,8 @@ struct ShadowCapsule {
   float radius = 1.0f;
 };
 
-/// Joints the cameras frame: the hips (or the first joint) and each hand's wrist with
-/// all its fingers (empty when the skeleton has no such hand).
+/// Joints the cameras frame: the pelvis (or the first joint) and each hand with all its
+/// fingers (empty when the skeleton has no such hand), from the joints' roles.
 struct Landmarks {
   int hips = 0;
   std::vector<int> leftHand;
@@ -68,13 +68,15 @@ public:
   /// Largest skeleton the GPU skinning accepts (a 16 KB uniform block of matrices).
   static constexpr std::size_t kMaxBones = 256;
 
-  /// Builds the meshes; refuses an empty skeleton or one with more than kMaxBones joints.
-  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton);
+  /// Builds the meshes of a skeleton with these roles standing on `floor` (groundHeight of
+  /// its take); refuses an empty skeleton or one with more than kMaxBones joints.
+  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                                            double floor);
   /// The same with an imported model's body instead of the generated one (the skeleton
   /// view and the floor's shadow still come from the generated shapes); refuses a body
   /// whose modelToBind does not have one map per joint or whose vertices name no joint.
-  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton,
-                                                            const ImportedBody& body);
+  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                                            double floor, const ImportedBody& body);
 
   /// How finely the body is tessellated: Coarse has half the vertices around each piece of
   /// the trunk and a third around the hands' (8,680 triangles for the TWH skeleton, 1,398 a

@@ -129,19 +129,17 @@ std::string listNames(const std::vector<std::string>& names, std::size_t most) {
 
 /// The body's joints no bone binds to: for each required part (and side, for limbs) of the
 /// skeleton, the names of its joints ("b_l_arm or b_l_arm_twist") when none of them binds.
-std::vector<std::string> missingBodyJoints(const Skeleton& skeleton,
+std::vector<std::string> missingBodyJoints(const Skeleton& skeleton, const SkeletonRoles& roles,
                                            const std::vector<int>& boneOfJoint) {
-  const BindPositions bind = bindPositions(skeleton);
-  const BodyFrame frame = bodyFrame(skeleton, bind);
-  std::map<std::pair<BodyPart, int>, std::vector<std::size_t>> groups;
+  const std::vector<BodyPart> parts = bodyParts(skeleton, roles);
+  std::map<std::pair<BodyPart, BodySide>, std::vector<std::size_t>> groups;
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j) {
-    const BodyPart part = classifyJoint(skeleton.names[j]);
+    const BodyPart part = parts[j];
     if (std::find(std::begin(kRequiredParts), std::end(kRequiredParts), part) ==
         std::end(kRequiredParts))
       continue;
     const bool limb = part != BodyPart::Hips && part != BodyPart::Head;
-    const float across = glm::dot(bind.joints[j] - bind.joints[0], frame.left);
-    groups[{part, limb ? (across >= 0.0f ? 1 : -1) : 0}].push_back(j);
+    groups[{part, limb ? roles.joints[j].side : BodySide::Center}].push_back(j);
   }
   std::vector<std::string> missing;
   for (const auto& [key, joints] : groups) {
@@ -168,10 +166,11 @@ int jointOfNode(const aiNode* node, const ModelBones& bones, const std::vector<i
 
 /// For each skeleton joint, the map from the model's space to the skeleton's bind pose
 /// (see importCharacter's retargeting).
-std::vector<glm::dmat4> retarget(const Skeleton& skeleton, const ModelBones& bones,
+std::vector<glm::dmat4> retarget(const Skeleton& skeleton, const SkeletonRoles& roles, const ModelBones& bones,
                                  const std::vector<int>& boneOfJoint, int root) {
   const BindPositions bind = bindPositions(skeleton);
-  const BodyFrame frame = bodyFrame(skeleton, bind);
+  const BodyFrame frame = bodyFrame(skeleton, roles, bind, 0.0);
+  const std::vector<BodyPart> parts = bodyParts(skeleton, roles);
   const std::size_t n = skeleton.jointCount();
   auto model = [&](std::size_t j) { return bones.positions[std::size_t(boneOfJoint[j])]; };
   auto target = [&](std::size_t j) { return glm::dvec3(bind.joints[j]); };
@@ -196,15 +195,15 @@ std::vector<glm::dmat4> retarget(const Skeleton& skeleton, const ModelBones& bon
   const auto r = std::size_t(root);
   std::size_t top = r;
   for (std::size_t j : bound)
-    if (classifyJoint(skeleton.names[j]) == BodyPart::Head ||
-        (classifyJoint(skeleton.names[top]) != BodyPart::Head &&
+    if (parts[j] == BodyPart::Head ||
+        (parts[top] != BodyPart::Head &&
          glm::length(target(j) - target(r)) > glm::length(target(top) - target(r))))
       top = j;
   glm::dmat3 facing = shortestArc(model(top) - model(r), target(top) - target(r));
   for (BodyPart part : {BodyPart::Thigh, BodyPart::UpperArm, BodyPart::Shoulder}) {
     std::vector<std::size_t> pair;
     for (std::size_t j : bound)
-      if (classifyJoint(skeleton.names[j]) == part) pair.push_back(j);
+      if (parts[j] == part) pair.push_back(j);
     if (pair.size() != 2) continue;
     const glm::dvec3 left(frame.left);
     if (glm::dot(target(pair[0]) - target(r), left) < glm::dot(target(pair[1]) - target(r), left))
@@ -289,7 +288,8 @@ std::string jointNameKey(std::string_view name) {
 }
 
 Result<std::shared_ptr<const CharacterMesh>> importCharacter(const std::filesystem::path& file,
-                                                             const Skeleton& skeleton) {
+                                                             const Skeleton& skeleton,
+                                                             const SkeletonRoles& roles, double floor) {
   const std::string where = file.string();
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(where, kImportSteps);
@@ -315,7 +315,7 @@ Result<std::shared_ptr<const CharacterMesh>> importCharacter(const std::filesyst
   int root = -1;
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j)
     if (boneOfJoint[j] >= 0 && boundCount++ == 0) root = int(j);
-  const std::vector<std::string> missing = missingBodyJoints(skeleton, boneOfJoint);
+  const std::vector<std::string> missing = missingBodyJoints(skeleton, roles, boneOfJoint);
   if (!missing.empty() || boundCount == 0)
     return Error{where, 0,
                  "binds " + std::to_string(boundCount) + " of the skeleton's " +
@@ -378,8 +378,8 @@ Result<std::shared_ptr<const CharacterMesh>> importCharacter(const std::filesyst
     }
   }
   if (body.indices.empty()) return Error{where, 0, "has no triangles to draw"};
-  body.modelToBind = retarget(skeleton, bones, boneOfJoint, root);
-  auto mesh = CharacterMesh::build(skeleton, body);
+  body.modelToBind = retarget(skeleton, roles, bones, boneOfJoint, root);
+  auto mesh = CharacterMesh::build(skeleton, roles, floor, body);
   if (!mesh) return Error{where, 0, mesh.error().message};
   return mesh;
 }

@@ -25,9 +25,10 @@ std::string jointNameKey(std::string_view name);
 /// thigh or arm) and each bone of a chain swung onto the skeleton's bone direction (rest-
 /// pose offsets). Refuses, naming the file and the joints, a model that binds none of the
 /// skeleton's joints of a part of the body (hips, head, and on each side upper arm,
-/// forearm, hand, thigh and shin, those the skeleton has); refuses a file without a
-/// skinned mesh.
+/// forearm, hand, thigh and shin, those the skeleton has, by their roles); refuses a file
+/// without a skinned mesh. The character stands on `floor` (groundHeight of its take).
 Result<std::shared_ptr<const CharacterMesh>> importCharacter(const std::filesystem::path& file,
-                                                             const Skeleton& skeleton);
+                                                             const Skeleton& skeleton,
+                                                             const SkeletonRoles& roles, double floor);
 
 } // namespace twh::render

@@ -63,8 +63,12 @@ int runBenchExport(const std::vector<std::string>& args) {
   DemoTakeOptions options;
   options.seconds = seconds;
   DemoTake take = generateDemoTake(options);
-  exporter::ExportInput input{
-      "demo take1", std::move(take.motion), std::move(take.voice), {}, std::nullopt};
+  exporter::ExportInput input;
+  input.takeName = "demo take1";
+  input.take = std::move(take.motion);
+  input.roles = inferJointRoles(input.take.skeleton);
+  input.floor = groundHeight(input.take, input.roles);
+  input.audio = std::move(take.voice);
   for (std::uint64_t seed = 2; seed <= 4; ++seed)
     input.models.push_back(
         {"seed " + std::to_string(seed), generateDemoMotion({.seconds = seconds, .seed = seed})});

@@ -125,7 +125,8 @@ int runBenchRender(const std::vector<std::string>& args) {
   const double seconds = (frames + kWarmUpFrames) / 90.0 + 1.0;
   const Motion motion = generateDemoMotion({.seconds = seconds, .seed = 1});
   const Motion ghost = generateDemoMotion({.seconds = seconds, .seed = 2});
-  auto mesh = render::CharacterMesh::build(motion.skeleton);
+  const SkeletonRoles roles = inferJointRoles(motion.skeleton);
+  auto mesh = render::CharacterMesh::build(motion.skeleton, roles, groundHeight(motion, roles));
   if (!mesh) return failUsage(mesh.error().message);
 
   auto session = startGuiSession();

@@ -124,6 +124,7 @@ int runExport(const std::vector<std::string>& args) {
         "also burn in each annotation tier's current label (from the take's sidecar "
         "<take>.annotations.json)"},
        {"no-floor", "", "leave out the floor and its shadow"},
+       {"roles", "FILE", "roles file for the take's skeleton (see twh skeleton); default FILE.bvh.roles.json if there"},
        {"character", "FILE",
         "a skinned character model (glTF, FBX, COLLADA...) drawn instead of the generated body, "
         "bound to the take's joints by name"},
@@ -230,7 +231,8 @@ int runExport(const std::vector<std::string>& args) {
   // grid, ~0.2 s). Started after the session: that sets the environment (DISPLAY) and the
   // locale, which a thread running meanwhile must not race with.
   auto loading = std::async(std::launch::async, [&] {
-    return exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models);
+    return exporter::loadExportInput(*cmd.value("bvh"), cmd.value("wav").value_or(""), models,
+                                     cmd.value("roles").value_or(""));
   });
   auto renderer = render::OffscreenRenderer::create(settings.samples, settings.fxaa);
   auto input = loading.get();

@@ -55,6 +55,7 @@ int runRender(const std::vector<std::string>& args) {
         "as translucent ghost hands; repeatable",
         true},
        {"no-floor", "", "leave out the floor and its shadow"},
+       {"roles", "FILE", "roles file for the first take's skeleton (see twh skeleton); default FILE.bvh.roles.json if there"},
        {"character", "FILE",
         "a skinned character model (glTF, FBX, COLLADA...) drawn instead of the generated body, "
         "bound to the skeleton's joints by name (first --bvh)"},
@@ -130,9 +131,13 @@ int runRender(const std::vector<std::string>& args) {
     frame = std::min(std::size_t(std::llround(*value * first.fps())), first.frameCount - 1);
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto roles =
+        loadRolesOrReport(files[i].motion.skeleton, bvhs[i], i == 0 ? cmd.value("roles").value_or("") : "");
+    if (!roles) return 2;
+    const double floor = groundHeight(files[i].motion, *roles);
     auto mesh = i == 0 && cmd.has("character")
-                    ? render::importCharacter(*cmd.value("character"), files[i].motion.skeleton)
-                    : render::CharacterMesh::build(files[i].motion.skeleton);
+                    ? render::importCharacter(*cmd.value("character"), files[i].motion.skeleton, *roles, floor)
+                    : render::CharacterMesh::build(files[i].motion.skeleton, *roles, floor);
     if (!mesh)
       return failUsage(i == 0 && cmd.has("character") ? mesh.error().text()
                                                       : bvhs[i] + ": " + mesh.error().message);

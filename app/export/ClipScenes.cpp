@@ -52,11 +52,11 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
   }
   out.panes_ = render::layoutPanes(out.layout_, settings.width, settings.height);
   if (!settings.character.empty()) {
-    auto mesh = render::importCharacter(settings.character, input.take.skeleton);
+    auto mesh = render::importCharacter(settings.character, input.take.skeleton, input.roles, input.floor);
     if (!mesh) return mesh.error();
     out.mesh_ = mesh.value();
   } else {
-    auto mesh = render::CharacterMesh::build(input.take.skeleton);
+    auto mesh = render::CharacterMesh::build(input.take.skeleton, input.roles, input.floor);
     if (!mesh) return Error{input.takeName, 0, mesh.error().message};
     out.mesh_ = mesh.value();
   }

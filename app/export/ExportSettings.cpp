@@ -80,11 +80,16 @@ Result<ClipRange> validateExport(const ExportInput& input, const ExportSettings&
 
 Result<ExportInput> loadExportInput(const std::filesystem::path& bvh,
                                     const std::filesystem::path& wav,
-                                    const std::vector<std::filesystem::path>& models) {
+                                    const std::vector<std::filesystem::path>& models,
+                                    const std::filesystem::path& rolesFile) {
   ExportInput input;
   auto take = readBvh(bvh);
   if (!take) return take.error();
   input.take = std::move(take->motion);
+  auto roles = loadJointRoles(input.take.skeleton, bvh.string(), rolesFile.string());
+  if (!roles) return roles.error();
+  input.roles = std::move(roles.value());
+  input.floor = groundHeight(input.take, input.roles);
   input.takeName = bvh.stem().string();
   if (!wav.empty()) {
     auto audio = readAudio(wav);

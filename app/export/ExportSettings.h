@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "core/annotations/Annotations.h"
 #include "core/audio/Audio.h"
+#include "core/motion/JointRoles.h"
 #include "core/motion/Motion.h"
 #include "render/CameraPresets.h"
 
@@ -44,6 +45,8 @@ struct ModelMotion {
 struct ExportInput {
   std::string takeName; ///< burnt in; the BVH's file stem from the CLI
   Motion take;
+  SkeletonRoles roles; ///< of take.skeleton
+  double floor = 0.0;  ///< groundHeight of the take
   std::optional<Audio> audio; ///< the take's speech; none gives a silent clip
   std::vector<ModelMotion> models;
   std::optional<AnnotationDocument> annotations; ///< the take's tiers, for the label burn-in
@@ -89,10 +92,12 @@ struct ClipRange {
 /// The error says which setting is wrong and what it accepts.
 Result<ClipRange> validateExport(const ExportInput& input, const ExportSettings& settings);
 
-/// Loads a take's BVH, optional WAV (empty path: none) and model BVHs for an export,
-/// naming the file at fault when one does not read.
+/// Loads a take's BVH with its joint roles (`rolesFile`, else `<bvh>.roles.json` if there;
+/// empty: none), optional WAV (empty path: none) and model BVHs for an export, naming the
+/// file at fault when one does not read.
 Result<ExportInput> loadExportInput(const std::filesystem::path& bvh,
                                     const std::filesystem::path& wav,
-                                    const std::vector<std::filesystem::path>& models);
+                                    const std::vector<std::filesystem::path>& models,
+                                    const std::filesystem::path& rolesFile = {});
 
 } // namespace twh::exporter

@@ -16,6 +16,8 @@ exporter::ExportInput exportInputFor(const LoadedTake& take, const std::vector<M
   input.annotations = std::move(annotations);
   input.takeName = take.files.name.empty() ? take.files.bvh.stem().string() : take.files.name;
   input.take = take.motion;
+  input.roles = take.roles;
+  input.floor = take.floor;
   if (take.audio) input.audio = *take.audio;
   const std::size_t channels = take.motion.skeleton.channelCount;
   for (const ModelMotion& model : models) {

@@ -71,10 +71,12 @@ void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
   addFact(tr("Joints"), QString::number(skeleton.jointCount()));
   addFact(tr("Channels"), QString::number(skeleton.channelCount));
   addFact(tr("Fingers"),
-          !take_->fingers.present ? tr("no finger joints")
+          !take_->fingers.present() ? tr("no finger joints")
           : take_->fingers.hasFingers()
-              ? tr("captured (range %1°)").arg(take_->fingers.rangeDegrees, 0, 'f', 1)
-              : tr("fixed pose"));
+              ? tr("captured (%1 finger joints, range %2°)")
+                    .arg(take_->fingers.jointCount)
+                    .arg(take_->fingers.rangeDegrees, 0, 'f', 1)
+              : tr("fixed pose (%1 finger joints)").arg(take_->fingers.jointCount));
   if (take_->audio) {
     addFact(tr("Audio"), QString::fromStdString(take_->files.wav->filename().string()));
     addFact(tr("Sample rate"), tr("%1 Hz, %2 channel(s) in file")

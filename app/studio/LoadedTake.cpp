@@ -25,14 +25,23 @@ Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
   if (!bvh) return bvh.error();
   take->motion = std::move(bvh->motion);
   take->warnings = std::move(bvh->warnings);
-  take->fingers = detectFingers(take->motion);
+  auto roles = loadJointRoles(take->motion.skeleton, files.bvh.string(), files.roles ? files.roles->string() : "");
+  if (!roles) return roles.error();
+  take->roles = std::move(roles.value());
+  take->floor = groundHeight(take->motion, take->roles);
+  take->fingers = detectFingers(take->motion, take->roles);
   if (files.partnerBvh) {
     if (!progress(30, "Reading the partner's motion")) return cancelled;
     auto partner = readBvh(*files.partnerBvh, readOptions);
-    if (partner)
+    auto partnerRoles = partner ? loadJointRoles(partner->motion.skeleton, files.partnerBvh->string())
+                                : Result<SkeletonRoles>(partner.error());
+    if (partnerRoles) {
       take->partner = std::move(partner->motion);
-    else
-      take->warnings.push_back("partner not loaded: " + partner.error().text());
+      take->partnerRoles = std::move(partnerRoles.value());
+      take->partnerFloor = groundHeight(*take->partner, take->partnerRoles);
+    } else {
+      take->warnings.push_back("partner not loaded: " + partnerRoles.error().text());
+    }
   }
 
   if (files.wav) {

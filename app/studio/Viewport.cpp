@@ -51,7 +51,7 @@ void Viewport::setTake(std::shared_ptr<const LoadedTake> take) {
   scene_.characters.clear();
   frame_ = 0;
   if (take_) {
-    auto mesh = render::CharacterMesh::build(take_->motion.skeleton);
+    auto mesh = render::CharacterMesh::build(take_->motion.skeleton, take_->roles, take_->floor);
     if (mesh) {
       render::SceneCharacter character;
       character.mesh = mesh.value();
@@ -62,7 +62,8 @@ void Viewport::setTake(std::shared_ptr<const LoadedTake> take) {
   }
   placement_ = {};
   if (!scene_.characters.empty() && take_->partner && take_->partner->frameCount > 0) {
-    if (auto partnerMesh = render::CharacterMesh::build(take_->partner->skeleton)) {
+    if (auto partnerMesh =
+            render::CharacterMesh::build(take_->partner->skeleton, take_->partnerRoles, take_->partnerFloor)) {
       render::SceneCharacter partner;
       partner.mesh = partnerMesh.value();
       partner.colour = render::kBodyColours[1];

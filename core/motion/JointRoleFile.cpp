@@ -1,17 +1,15 @@
 // Roles files (overrides beside a take or given with --roles) and the ground from the motion.
 
-#include "core/motion/JointRoles.h"
-
 #include "core/motion/ForwardKinematics.h"
+#include "core/motion/JointRoles.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
-
 #include <glm/geometric.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace twh {
 
@@ -34,12 +32,16 @@ std::vector<std::size_t> entryLines(std::string_view text) {
   for (char c : text) {
     if (c == '\n') ++line;
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
       continue;
     }
-    if (c == '"') inString = true;
+    if (c == '"')
+      inString = true;
     else if (c == '{' || c == '[') {
       if (c == '{' && depth == 2) lines.push_back(line);
       ++depth;
@@ -75,16 +77,18 @@ std::tuple<JointRole, BodySide, FingerName, int> uniqueKey(const JointRoleInfo& 
 std::string describe(const JointRoleInfo& info) {
   std::string out(roleName(info.role));
   if (info.role == JointRole::Finger)
-    out += " (" + std::string(fingerName(info.finger)) + " segment " + std::to_string(info.segment) + ")";
-  if (info.side != BodySide::Center && info.role != JointRole::Pelvis && info.role != JointRole::Head)
+    out += " (" + std::string(fingerName(info.finger)) + " segment " +
+           std::to_string(info.segment) + ")";
+  if (info.side != BodySide::Center && info.role != JointRole::Pelvis &&
+      info.role != JointRole::Head)
     out += " on the " + std::string(sideName(info.side)) + " side";
   return out;
 }
 
 } // namespace
 
-Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles roles, std::string_view text,
-                                         const std::string& file) {
+Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles roles,
+                                         std::string_view text, const std::string& file) {
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());
@@ -96,14 +100,16 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
   }
   if (!root.is_object()) return Error{file, 1, "expected a JSON object with a \"joints\" array"};
   for (const auto& item : root.items())
-    if (item.key() != "joints" && item.key() != "fingers" && item.key() != "up" && item.key() != "forward" &&
-        item.key() != "unit_cm" && item.key() != "floor")
+    if (item.key() != "joints" && item.key() != "fingers" && item.key() != "up" &&
+        item.key() != "forward" && item.key() != "unit_cm" && item.key() != "floor")
       return Error{file, 1,
                    "unknown key \"" + item.key() +
                        "\" (expected joints, and optionally fingers, up, forward, unit_cm, floor)"};
   const auto joints = root.find("joints");
   if (joints == root.end() || !joints->is_array())
-    return Error{file, 1, "expected a \"joints\" array of {\"name\", \"role\", \"side\", \"finger\", \"segment\"}"};
+    return Error{
+        file, 1,
+        "expected a \"joints\" array of {\"name\", \"role\", \"side\", \"finger\", \"segment\"}"};
   const std::vector<std::size_t> lines = entryLines(text);
   std::map<int, std::size_t> fromFile; // joint -> line
   for (std::size_t i = 0; i < joints->size(); ++i) {
@@ -112,9 +118,10 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
     auto fail = [&](const std::string& message) { return Error{file, line, message}; };
     if (!entry.is_object()) return fail("joints[" + std::to_string(i) + "]: expected an object");
     for (const auto& item : entry.items())
-      if (item.key() != "name" && item.key() != "role" && item.key() != "side" && item.key() != "finger" &&
-          item.key() != "segment" && item.key() != "source")
-        return fail("unknown key \"" + item.key() + "\" (expected name, role, side, finger, segment, source)");
+      if (item.key() != "name" && item.key() != "role" && item.key() != "side" &&
+          item.key() != "finger" && item.key() != "segment" && item.key() != "source")
+        return fail("unknown key \"" + item.key() +
+                    "\" (expected name, role, side, finger, segment, source)");
     auto string = [&](const char* key) -> const Json* {
       const auto it = entry.find(key);
       return it != entry.end() && it->is_string() ? &*it : nullptr;
@@ -129,7 +136,8 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
     const Json* roleText = string("role");
     const auto role = roleText ? parseRole(roleText->get<std::string>()) : std::nullopt;
     if (!role)
-      return fail("expected \"role\": one of pelvis, spine, neck, head, face, clavicle, upper_arm, forearm, hand, "
+      return fail("expected \"role\": one of pelvis, spine, neck, head, face, clavicle, upper_arm, "
+                  "forearm, hand, "
                   "finger, upper_leg, lower_leg, foot, toe, twist, helper, other");
     JointRoleInfo info;
     info.role = *role;
@@ -144,7 +152,8 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
     const bool hasFinger = finger != entry.end() && !finger->is_null();
     const bool hasSegment = segment != entry.end() && !segment->is_null();
     if (info.role == JointRole::Finger) {
-      const auto parsed = hasFinger && finger->is_string() ? parseFinger(finger->get<std::string>()) : std::nullopt;
+      const auto parsed =
+          hasFinger && finger->is_string() ? parseFinger(finger->get<std::string>()) : std::nullopt;
       if (!parsed) return fail("a finger needs \"finger\": thumb, index, middle, ring or pinky");
       if (!hasSegment || !segment->is_number_integer() || segment->get<std::int64_t>() < 1 ||
           segment->get<std::int64_t>() > 4)
@@ -166,8 +175,9 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
     const auto [it, inserted] = holders.emplace(uniqueKey(info), joint);
     if (!inserted)
       return Error{file, line,
-                   "joint \"" + skeleton.names[std::size_t(joint)] + "\" is given " + describe(info) + ", which \"" +
-                       skeleton.names[std::size_t(it->second)] + "\" (line " + std::to_string(fromFile[it->second]) +
+                   "joint \"" + skeleton.names[std::size_t(joint)] + "\" is given " +
+                       describe(info) + ", which \"" + skeleton.names[std::size_t(it->second)] +
+                       "\" (line " + std::to_string(fromFile[it->second]) +
                        ") already has: one joint only may have it"};
   }
   for (std::size_t j = 0; j < roles.joints.size(); ++j) {
@@ -199,16 +209,20 @@ Result<SkeletonRoles> loadJointRoles(const Skeleton& skeleton, const std::string
 double groundHeight(const Motion& motion, const SkeletonRoles& roles) {
   const Skeleton& skeleton = motion.skeleton;
   std::vector<int> feet;
-  for (const auto& side : roles.feet) feet.insert(feet.end(), side.begin(), side.end());
+  for (const auto& side : roles.feet)
+    feet.insert(feet.end(), side.begin(), side.end());
   if (feet.empty() || motion.frameCount == 0) return bindFloor(skeleton, roles.up);
   // The joints the feet hang from, so that each sampled frame poses only those.
   std::vector<char> needed(skeleton.jointCount(), 0);
   for (int j : feet)
-    for (int k = j; k >= 0 && !needed[std::size_t(k)]; k = skeleton.parents[std::size_t(k)]) needed[std::size_t(k)] = 1;
+    for (int k = j; k >= 0 && !needed[std::size_t(k)]; k = skeleton.parents[std::size_t(k)])
+      needed[std::size_t(k)] = 1;
   std::vector<std::vector<glm::dvec3>> sites(skeleton.jointCount());
-  for (const EndSite& e : skeleton.endSites) sites[std::size_t(e.parent)].push_back(e.offset);
+  for (const EndSite& e : skeleton.endSites)
+    sites[std::size_t(e.parent)].push_back(e.offset);
   std::vector<char> isFoot(skeleton.jointCount(), 0);
-  for (int j : feet) isFoot[std::size_t(j)] = 1;
+  for (int j : feet)
+    isFoot[std::size_t(j)] = 1;
   // Tip joints beyond the toes (`LeftToe_End`) are points of the foot too.
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j)
     if (const int parent = skeleton.parents[j];
@@ -227,7 +241,8 @@ double groundHeight(const Motion& motion, const SkeletonRoles& roles) {
       worlds[j] = parent >= 0 ? worlds[std::size_t(parent)] * locals[j] : locals[j];
       if (!isFoot[j]) continue;
       low = std::min(low, glm::dot(worlds[j].translation, roles.up));
-      for (const glm::dvec3& offset : sites[j]) low = std::min(low, glm::dot(worlds[j].apply(offset), roles.up));
+      for (const glm::dvec3& offset : sites[j])
+        low = std::min(low, glm::dot(worlds[j].apply(offset), roles.up));
     }
     lowest.push_back(low);
   }

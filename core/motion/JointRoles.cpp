@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <numeric>
-
 #include <glm/geometric.hpp>
+#include <numeric>
 
 namespace twh {
 
 namespace {
 
 constexpr double kAdultHeightCm = 172.0;
+constexpr double kAdultArmCm = 53.0; ///< shoulder joint to wrist
 
 // ---------------------------------------------------------------------------------------
 // Names
@@ -52,11 +52,14 @@ bool startsWith(std::string_view s, std::string_view prefix) {
 bool endsWith(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
-bool has(std::string_view s, std::string_view word) { return s.find(word) != std::string_view::npos; }
+bool has(std::string_view s, std::string_view word) {
+  return s.find(word) != std::string_view::npos;
+}
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   return out;
 }
 
@@ -68,8 +71,10 @@ std::string_view stripNamespace(std::string_view name) {
   for (std::string_view rig : {"character", "bip"}) {
     if (!startsWith(low, rig)) continue;
     std::size_t i = rig.size();
-    while (i < low.size() && std::isdigit(static_cast<unsigned char>(low[i]))) ++i;
-    if (i < low.size() && (low[i] == '_' || low[i] == ' ') && i > rig.size()) name.remove_prefix(i + 1);
+    while (i < low.size() && std::isdigit(static_cast<unsigned char>(low[i])))
+      ++i;
+    if (i < low.size() && (low[i] == '_' || low[i] == ' ') && i > rig.size())
+      name.remove_prefix(i + 1);
   }
   return name;
 }
@@ -92,8 +97,8 @@ NameReading readName(std::string_view fullName) {
     take(0, s.size() > 5 && (s[5] == '_' || s[5] == ' ') ? 6 : 5, BodySide::Right);
   else if (s.size() > 2 && (s[0] == 'l' || s[0] == 'r') && (s[1] == '_' || s[1] == ' '))
     take(0, 2, s[0] == 'l' ? BodySide::Left : BodySide::Right);
-  else if (s.size() > 2 && (endsWith(s, ".l") || endsWith(s, "_l") || endsWith(s, " l") || endsWith(s, ".r") ||
-                            endsWith(s, "_r") || endsWith(s, " r")))
+  else if (s.size() > 2 && (endsWith(s, ".l") || endsWith(s, "_l") || endsWith(s, " l") ||
+                            endsWith(s, ".r") || endsWith(s, "_r") || endsWith(s, " r")))
     take(s.size() - 2, 2, s.back() == 'l' ? BodySide::Left : BodySide::Right);
   else if (original.size() > 2 && (original[0] == 'L' || original[0] == 'R') &&
            std::isupper(static_cast<unsigned char>(original[1])))
@@ -105,24 +110,24 @@ NameReading readName(std::string_view fullName) {
   out.base = s;
 
   static constexpr std::pair<const char*, FingerName> kFingers[] = {
-      {"thumb", FingerName::Thumb},   {"index", FingerName::Index}, {"middle", FingerName::Middle},
-      {"ring", FingerName::Ring},     {"pinky", FingerName::Pinky}, {"little", FingerName::Pinky},
-      {"first", FingerName::Thumb},   {"second", FingerName::Index}, {"third", FingerName::Middle},
-      {"fourth", FingerName::Ring},   {"fifth", FingerName::Pinky},
+      {"thumb", FingerName::Thumb}, {"index", FingerName::Index},  {"middle", FingerName::Middle},
+      {"ring", FingerName::Ring},   {"pinky", FingerName::Pinky},  {"little", FingerName::Pinky},
+      {"first", FingerName::Thumb}, {"second", FingerName::Index}, {"third", FingerName::Middle},
+      {"fourth", FingerName::Ring}, {"fifth", FingerName::Pinky},
   };
   for (const auto& [word, finger] : kFingers)
     if (has(s, word)) {
       out.finger = finger;
       break;
     }
-  if (const std::size_t at = s.find("finger");
-      out.finger == FingerName::None && at != std::string::npos && at + 6 < s.size() &&
-      std::isdigit(static_cast<unsigned char>(s[at + 6])))
+  if (const std::size_t at = s.find("finger"); out.finger == FingerName::None &&
+                                               at != std::string::npos && at + 6 < s.size() &&
+                                               std::isdigit(static_cast<unsigned char>(s[at + 6])))
     out.fingerDigit = s[at + 6] - '0';
 
   // Order matters: "hipjoint" before "hip", "forearm" before "arm", twist before its limb.
-  if (endsWith(s, "end") || has(s, "nub") || has(s, "null") || has(s, "hipjoint") || has(s, "navel") ||
-      has(s, "delt"))
+  if (endsWith(s, "end") || has(s, "nub") || has(s, "null") || has(s, "hipjoint") ||
+      has(s, "navel") || has(s, "delt"))
     out.tag = Tag::Helper;
   else if (has(s, "twist") || has(s, "roll"))
     out.tag = Tag::Twist;
@@ -135,7 +140,8 @@ NameReading readName(std::string_view fullName) {
     out.tag = Tag::Clavicle;
   else if (has(s, "shoulder"))
     out.tag = Tag::Shoulder;
-  else if (has(s, "forearm") || has(s, "lowerarm") || has(s, "lower_arm") || has(s, "elbow") || s == "farm")
+  else if (has(s, "forearm") || has(s, "lowerarm") || has(s, "lower_arm") || has(s, "elbow") ||
+           s == "farm")
     out.tag = Tag::Forearm;
   else if (has(s, "arm"))
     out.tag = Tag::UpperArm;
@@ -152,8 +158,9 @@ NameReading readName(std::string_view fullName) {
     out.tag = Tag::Toe;
   else if (has(s, "hip") || has(s, "pelvis") || s == "root" || s == "b_root")
     out.tag = Tag::Pelvis;
-  else if (has(s, "spine") || has(s, "chest") || has(s, "back") || has(s, "torso") || has(s, "abdomen") ||
-           s == "ab" || s == "l5" || s == "l3" || s == "t12" || s == "t8" || has(s, "waist"))
+  else if (has(s, "spine") || has(s, "chest") || has(s, "back") || has(s, "torso") ||
+           has(s, "abdomen") || s == "ab" || s == "l5" || s == "l3" || s == "t12" || s == "t8" ||
+           has(s, "waist"))
     out.tag = Tag::Spine;
   else if (has(s, "neck"))
     out.tag = Tag::Neck;
@@ -168,13 +175,13 @@ NameReading readName(std::string_view fullName) {
 struct Tree {
   const Skeleton& skeleton;
   std::vector<std::vector<int>> children;
-  std::vector<glm::dvec3> position;   ///< bind-pose world position
-  std::vector<double> incoming;       ///< length of the OFFSET into each joint
-  std::vector<double> reach;          ///< farthest path distance into the subtree (end sites too)
-  std::vector<glm::dvec3> farthest;   ///< the point at that distance
-  std::vector<int> count;             ///< joints in the subtree, itself included
-  std::vector<double> endSite;        ///< longest End Site offset of the joint, -1 without one
-  double size = 1.0;                  ///< largest extent of the bind pose
+  std::vector<glm::dvec3> position; ///< bind-pose world position
+  std::vector<double> incoming;     ///< length of the OFFSET into each joint
+  std::vector<double> reach;        ///< farthest path distance into the subtree (end sites too)
+  std::vector<glm::dvec3> farthest; ///< the point at that distance
+  std::vector<int> count;           ///< joints in the subtree, itself included
+  std::vector<double> endSite;      ///< longest End Site offset of the joint, -1 without one
+  double size = 1.0;                ///< largest extent of the bind pose
   std::vector<NameReading> names;
 
   explicit Tree(const Skeleton& s) : skeleton(s) {
@@ -196,7 +203,8 @@ struct Tree {
     }
     glm::dvec3 low = n ? position[0] : glm::dvec3(0.0), high = low;
     auto extend = [&](const glm::dvec3& p) { low = glm::min(low, p), high = glm::max(high, p); };
-    for (const glm::dvec3& p : position) extend(p);
+    for (const glm::dvec3& p : position)
+      extend(p);
     for (const EndSite& e : s.endSites) {
       const auto j = std::size_t(e.parent);
       const double length = glm::length(e.offset);
@@ -211,7 +219,8 @@ struct Tree {
       if (parent < 0) continue;
       const auto p = std::size_t(parent);
       count[p] += count[j];
-      if (incoming[j] + reach[j] > reach[p]) reach[p] = incoming[j] + reach[j], farthest[p] = farthest[j];
+      if (incoming[j] + reach[j] > reach[p])
+        reach[p] = incoming[j] + reach[j], farthest[p] = farthest[j];
     }
   }
 
@@ -233,7 +242,8 @@ struct Tree {
     std::vector<int> path{j};
     while (!leaf(path.back())) {
       const auto& cs = children[std::size_t(path.back())];
-      path.push_back(*std::max_element(cs.begin(), cs.end(), [&](int a, int b) { return branch(a) < branch(b); }));
+      path.push_back(*std::max_element(cs.begin(), cs.end(),
+                                       [&](int a, int b) { return branch(a) < branch(b); }));
     }
     return path;
   }
@@ -260,7 +270,8 @@ struct Builder {
   void fill(int j, JointRole role, BodySide side) {
     const BodySide named = tree.names[std::size_t(j)].side;
     if (at(j).role == JointRole::Other) set(j, role, side == BodySide::Center ? named : side);
-    for (int c : tree.children[std::size_t(j)]) fill(c, role, side);
+    for (int c : tree.children[std::size_t(j)])
+      fill(c, role, side);
   }
   /// Small branches hanging off a structural joint: markers are helpers, the rest other.
   void sideBranches(int j, const std::vector<int>& keep, BodySide side) {
@@ -282,8 +293,7 @@ glm::dvec3 snapToAxis(glm::dvec3 v) {
 }
 
 /// Index of the candidate whose value is closest to `target`, or -1 when there is none.
-template <class F>
-int closest(const std::vector<int>& candidates, double target, F value) {
+template <class F> int closest(const std::vector<int>& candidates, double target, F value) {
   int best = -1;
   double bestDistance = 0.0;
   for (int c : candidates) {
@@ -294,7 +304,8 @@ int closest(const std::vector<int>& candidates, double target, F value) {
 }
 
 /// Path distance from each joint of `path` to the point `end` following the path.
-std::vector<double> distancesTo(const Tree& tree, const std::vector<int>& path, const glm::dvec3& end) {
+std::vector<double> distancesTo(const Tree& tree, const std::vector<int>& path,
+                                const glm::dvec3& end) {
   std::vector<double> out(path.size());
   double d = 0.0;
   glm::dvec3 next = end;
@@ -309,24 +320,33 @@ std::vector<double> distancesTo(const Tree& tree, const std::vector<int>& path, 
 /// Roles of the arm joints between the chest and the hand (exclusive), from the names where
 /// they read as an arm in order (clavicles, one upper arm, one forearm, twists after the
 /// upper arm), else from the limb's proportions.
-void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& handAt, BodySide side) {
+void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& handAt,
+                 BodySide side) {
   const Tree& tree = b.tree;
   // Names: a Shoulder is the clavicle when an upper arm follows, the upper arm after a collar.
   std::vector<JointRole> named;
   bool consistent = !path.empty();
   bool collarSeen = false, upperFollows = false;
-  for (int j : path) upperFollows = upperFollows || tree.names[std::size_t(j)].tag == Tag::UpperArm;
+  for (int j : path)
+    upperFollows = upperFollows || tree.names[std::size_t(j)].tag == Tag::UpperArm;
   int stage = 0; // 0 clavicles, 1 after the upper arm, 2 after the forearm
   for (int j : path) {
     const Tag tag = tree.names[std::size_t(j)].tag;
     JointRole role = JointRole::Other;
-    if (tag == Tag::Clavicle) role = JointRole::Clavicle, collarSeen = true;
-    else if (tag == Tag::Shoulder) role = collarSeen || !upperFollows ? JointRole::UpperArm : JointRole::Clavicle;
-    else if (tag == Tag::UpperArm) role = JointRole::UpperArm;
-    else if (tag == Tag::Forearm) role = JointRole::Forearm;
-    else if (tag == Tag::Twist) role = JointRole::Twist;
-    else if (tag == Tag::Helper) role = JointRole::Helper;
-    else consistent = false;
+    if (tag == Tag::Clavicle)
+      role = JointRole::Clavicle, collarSeen = true;
+    else if (tag == Tag::Shoulder)
+      role = collarSeen || !upperFollows ? JointRole::UpperArm : JointRole::Clavicle;
+    else if (tag == Tag::UpperArm)
+      role = JointRole::UpperArm;
+    else if (tag == Tag::Forearm)
+      role = JointRole::Forearm;
+    else if (tag == Tag::Twist)
+      role = JointRole::Twist;
+    else if (tag == Tag::Helper)
+      role = JointRole::Helper;
+    else
+      consistent = false;
     if (role == JointRole::Clavicle && stage != 0) consistent = false;
     if (role == JointRole::UpperArm) consistent = consistent && stage == 0, stage = 1;
     if (role == JointRole::Forearm) consistent = consistent && stage == 1, stage = 2;
@@ -342,8 +362,10 @@ void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& han
   std::vector<int> candidates;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (i == 0 || !tree.coincident(path[i])) candidates.push_back(int(i));
-  std::vector<int> beyondFirst(candidates.begin() + (candidates.size() > 1 ? 1 : 0), candidates.end());
-  const int elbow = closest(beyondFirst, 0.15 * tree.size, [&](int i) { return toHand[std::size_t(i)]; });
+  std::vector<int> beyondFirst(candidates.begin() + (candidates.size() > 1 ? 1 : 0),
+                               candidates.end());
+  const int elbow =
+      closest(beyondFirst, 0.15 * tree.size, [&](int i) { return toHand[std::size_t(i)]; });
   std::vector<int> beforeElbow;
   for (int i : candidates)
     if (i < elbow) beforeElbow.push_back(i);
@@ -352,8 +374,10 @@ void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& han
   });
   for (std::size_t i = 0; i < path.size(); ++i) {
     const int k = int(i);
-    if (k == elbow) measured[i] = JointRole::Forearm;
-    else if (k == shoulder) measured[i] = JointRole::UpperArm;
+    if (k == elbow)
+      measured[i] = JointRole::Forearm;
+    else if (k == shoulder)
+      measured[i] = JointRole::UpperArm;
     else if (shoulder < 0 ? k < elbow : k < shoulder)
       measured[i] = tree.coincident(path[i]) ? JointRole::Helper : JointRole::Clavicle;
   }
@@ -367,7 +391,8 @@ void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& han
 /// Leg joints from the pelvis's child to the end: helpers at the hip, the upper leg, the
 /// knee a thigh's length (0.23 of the body) below it, the ankle a shin's length below the
 /// knee, then toes; names settle twists and which of two coincident joints is which.
-void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side, std::array<std::vector<int>, 2>& feet) {
+void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side,
+                 std::array<std::vector<int>, 2>& feet) {
   const Tree& tree = b.tree;
   std::vector<JointRole> named;
   bool consistent = true;
@@ -375,20 +400,28 @@ void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side, std::a
   for (int j : path) {
     const Tag tag = tree.names[std::size_t(j)].tag;
     JointRole role = JointRole::Other;
-    if (tag == Tag::UpperLeg) role = JointRole::UpperLeg, consistent = consistent && stage == 0, stage = 1;
-    else if (tag == Tag::LowerLeg) role = JointRole::LowerLeg, consistent = consistent && stage == 1, stage = 2;
-    else if (tag == Tag::Foot) role = JointRole::Foot, consistent = consistent && stage == 2, stage = 3;
-    else if (tag == Tag::Toe) role = JointRole::Toe, consistent = consistent && stage >= 3, stage = 4;
-    else if (tag == Tag::Twist) role = JointRole::Twist, consistent = consistent && stage >= 1;
-    else if (tag == Tag::Helper) role = JointRole::Helper;
-    else consistent = false;
+    if (tag == Tag::UpperLeg)
+      role = JointRole::UpperLeg, consistent = consistent && stage == 0, stage = 1;
+    else if (tag == Tag::LowerLeg)
+      role = JointRole::LowerLeg, consistent = consistent && stage == 1, stage = 2;
+    else if (tag == Tag::Foot)
+      role = JointRole::Foot, consistent = consistent && stage == 2, stage = 3;
+    else if (tag == Tag::Toe)
+      role = JointRole::Toe, consistent = consistent && stage >= 3, stage = 4;
+    else if (tag == Tag::Twist)
+      role = JointRole::Twist, consistent = consistent && stage >= 1;
+    else if (tag == Tag::Helper)
+      role = JointRole::Helper;
+    else
+      consistent = false;
     named.push_back(role);
   }
   consistent = consistent && stage >= 3;
 
   std::vector<JointRole> measured(path.size(), JointRole::Other);
   std::size_t i = 0;
-  for (; i < path.size() && tree.coincident(path[i]); ++i) measured[i] = JointRole::Helper;
+  for (; i < path.size() && tree.coincident(path[i]); ++i)
+    measured[i] = JointRole::Helper;
   const std::size_t upper = i;
   auto pathFrom = [&](std::size_t from) {
     std::vector<int> out;
@@ -413,16 +446,21 @@ void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side, std::a
   }
   for (std::size_t k = upper + 1; k < path.size(); ++k) {
     const int at = int(k);
-    if (at == knee) measured[k] = JointRole::LowerLeg;
-    else if (at == ankle) measured[k] = JointRole::Foot;
-    else if (ankle >= 0 && at > ankle) measured[k] = tree.tipMarker(path[k]) ? JointRole::Helper : JointRole::Toe;
-    else measured[k] = JointRole::Twist;
+    if (at == knee)
+      measured[k] = JointRole::LowerLeg;
+    else if (at == ankle)
+      measured[k] = JointRole::Foot;
+    else if (ankle >= 0 && at > ankle)
+      measured[k] = tree.tipMarker(path[k]) ? JointRole::Helper : JointRole::Toe;
+    else
+      measured[k] = JointRole::Twist;
   }
   for (std::size_t k = 0; k < path.size(); ++k) {
     const JointRole role = consistent ? named[k] : measured[k];
     b.set(path[k], role, side);
     b.at(path[k]).source = role == measured[k] ? RoleSource::Chain : RoleSource::Name;
-    if (role == JointRole::Foot || role == JointRole::Toe) feet[side == BodySide::Left ? kLeft : kRight].push_back(path[k]);
+    if (role == JointRole::Foot || role == JointRole::Toe)
+      feet[side == BodySide::Left ? kLeft : kRight].push_back(path[k]);
   }
 }
 
@@ -442,10 +480,12 @@ int findHand(const Tree& tree, int armStart, std::vector<int>& path) {
     for (int c : cs)
       if (!tree.leaf(c) && tree.branch(c) >= 0.01 * tree.size) ++multi;
     if (along >= 0.15 * tree.size && multi >= 2) return j;
-    if (fallback < 0 && along >= 0.25 * tree.size && cs.size() >= 2) fallback = j, fallbackPath = path;
+    if (fallback < 0 && along >= 0.25 * tree.size && cs.size() >= 2)
+      fallback = j, fallbackPath = path;
     if (cs.empty()) break;
     path.push_back(j);
-    j = *std::max_element(cs.begin(), cs.end(), [&](int a, int b) { return tree.branch(a) < tree.branch(b); });
+    j = *std::max_element(cs.begin(), cs.end(),
+                          [&](int a, int b) { return tree.branch(a) < tree.branch(b); });
     along += tree.incoming[std::size_t(j)];
   }
   if (fallback >= 0) {
@@ -483,7 +523,8 @@ void classifyFingers(Builder& b, int hand, BodySide side) {
   std::vector<glm::dvec3> mean(n), base(n);
   for (std::size_t i = 0; i < n; ++i) {
     glm::dvec3 sum(0.0);
-    for (int j : chains[i]) sum += tree.position[std::size_t(j)];
+    for (int j : chains[i])
+      sum += tree.position[std::size_t(j)];
     sum += tree.farthest[std::size_t(chains[i].back())];
     mean[i] = sum / double(chains[i].size() + 1);
     base[i] = tree.position[std::size_t(chains[i].front())];
@@ -510,27 +551,32 @@ void classifyFingers(Builder& b, int hand, BodySide side) {
   for (std::size_t i = 0; i < n; ++i)
     if (i != thumb) rest.push_back(i);
   glm::dvec3 centroid(0.0);
-  for (std::size_t i : rest) centroid += base[i];
+  for (std::size_t i : rest)
+    centroid += base[i];
   centroid /= double(rest.size());
   const glm::dvec3 handAxis = centroid - tree.position[std::size_t(hand)];
   glm::dvec3 across = thumb < n ? mean[thumb] - centroid : glm::dvec3(0.0);
-  if (glm::length(handAxis) > 1e-9) across -= glm::normalize(handAxis) * glm::dot(across, glm::normalize(handAxis));
+  if (glm::length(handAxis) > 1e-9)
+    across -= glm::normalize(handAxis) * glm::dot(across, glm::normalize(handAxis));
   std::sort(rest.begin(), rest.end(), [&](std::size_t a, std::size_t c) {
     return glm::dot(base[a] - centroid, across) > glm::dot(base[c] - centroid, across);
   });
   if (thumb < n) measured[thumb] = FingerName::Thumb;
-  for (std::size_t k = 0; k < rest.size() && k < 4; ++k) measured[rest[k]] = FingerName(int(FingerName::Index) + int(k));
+  for (std::size_t k = 0; k < rest.size() && k < 4; ++k)
+    measured[rest[k]] = FingerName(int(FingerName::Index) + int(k));
 
   // Names: each chain's finger by its joints' names (numbered fingers from the lowest digit).
   std::vector<FingerName> named(n, FingerName::None);
   int lowestDigit = 10;
   for (const auto& chain : chains)
     for (int j : chain)
-      if (tree.names[std::size_t(j)].fingerDigit >= 0) lowestDigit = std::min(lowestDigit, tree.names[std::size_t(j)].fingerDigit);
+      if (tree.names[std::size_t(j)].fingerDigit >= 0)
+        lowestDigit = std::min(lowestDigit, tree.names[std::size_t(j)].fingerDigit);
   for (std::size_t i = 0; i < n; ++i)
     for (int j : chains[i]) {
       const NameReading& r = tree.names[std::size_t(j)];
-      if (r.finger != FingerName::None) named[i] = r.finger;
+      if (r.finger != FingerName::None)
+        named[i] = r.finger;
       else if (r.fingerDigit >= 0 && r.fingerDigit - lowestDigit < 5)
         named[i] = FingerName(int(FingerName::Thumb) + r.fingerDigit - lowestDigit);
       if (named[i] != FingerName::None) break;
@@ -559,12 +605,14 @@ void classifyFingers(Builder& b, int hand, BodySide side) {
 
 /// Which of a pair of limbs is the left one: by name where the two names say left and
 /// right, else by the body's left direction.
-std::array<BodySide, 2> limbSides(const Tree& tree, int a, int c, const glm::dvec3& origin, const glm::dvec3& left) {
+std::array<BodySide, 2> limbSides(const Tree& tree, int a, int c, const glm::dvec3& origin,
+                                  const glm::dvec3& left) {
   const BodySide na = tree.names[std::size_t(a)].side, nc = tree.names[std::size_t(c)].side;
   if (na != BodySide::Center && nc != BodySide::Center && na != nc) return {na, nc};
   const double da = glm::dot(tree.farthest[std::size_t(a)] - origin, left);
   const double dc = glm::dot(tree.farthest[std::size_t(c)] - origin, left);
-  return da >= dc ? std::array{BodySide::Left, BodySide::Right} : std::array{BodySide::Right, BodySide::Left};
+  return da >= dc ? std::array{BodySide::Left, BodySide::Right}
+                  : std::array{BodySide::Right, BodySide::Left};
 }
 
 /// The pair of branches most alike (reach and joint count): the two arms or the two legs.
@@ -574,7 +622,8 @@ std::pair<int, int> mostAlikePair(const Tree& tree, const std::vector<int>& bran
   for (std::size_t i = 0; i < branches.size(); ++i)
     for (std::size_t k = i + 1; k < branches.size(); ++k) {
       const int a = branches[i], c = branches[k];
-      const double reach = std::abs(tree.branch(a) - tree.branch(c)) / std::max(tree.branch(a), tree.branch(c));
+      const double reach =
+          std::abs(tree.branch(a) - tree.branch(c)) / std::max(tree.branch(a), tree.branch(c));
       const double count = std::abs(tree.count[std::size_t(a)] - tree.count[std::size_t(c)]) /
                            double(std::max(tree.count[std::size_t(a)], tree.count[std::size_t(c)]));
       if (reach + 0.5 * count < bestScore) bestScore = reach + 0.5 * count, best = {a, c};
@@ -587,10 +636,10 @@ std::pair<int, int> mostAlikePair(const Tree& tree, const std::vector<int>& bran
 // ---------------------------------------------------------------------------------------
 
 std::string_view roleName(JointRole role) {
-  static constexpr std::string_view kNames[] = {"other",     "pelvis",    "spine",   "neck",      "head",
-                                                "face",      "clavicle",  "upper_arm", "forearm", "hand",
-                                                "finger",    "upper_leg", "lower_leg", "foot",    "toe",
-                                                "twist",     "helper"};
+  static constexpr std::string_view kNames[] = {
+      "other",     "pelvis",    "spine",   "neck",  "head",   "face",
+      "clavicle",  "upper_arm", "forearm", "hand",  "finger", "upper_leg",
+      "lower_leg", "foot",      "toe",     "twist", "helper"};
   return kNames[std::size_t(role)];
 }
 std::string_view sideName(BodySide side) {
@@ -673,13 +722,16 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
       }
       j = next.front();
     }
-  } else if (std::any_of(forkBranches.begin(), forkBranches.end(), [&](int c) { return pointsDown(c); })) {
+  } else if (std::any_of(forkBranches.begin(), forkBranches.end(),
+                         [&](int c) { return pointsDown(c); })) {
     // No branch forks again and some hang down: a pelvis whose spine carries no arms.
     pelvis = fork;
     int spineStart = -1;
     for (int c : forkBranches)
-      if (pointsDown(c)) legs.push_back(c);
-      else if (spineStart < 0) spineStart = c;
+      if (pointsDown(c))
+        legs.push_back(c);
+      else if (spineStart < 0)
+        spineStart = c;
     for (int j = spineStart; j >= 0;) {
       spine.push_back(j);
       const std::vector<int> next = tree.branches(j, kMajor);
@@ -688,19 +740,23 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
   } else {
     chest = fork;
     pelvis = above.empty() ? fork : above.front();
-    for (std::size_t i = 1; i < above.size(); ++i) spine.push_back(above[i]);
+    for (std::size_t i = 1; i < above.size(); ++i)
+      spine.push_back(above[i]);
     if (chest != pelvis) spine.push_back(chest);
     above.clear();
   }
-  for (int j : above) b.set(j, JointRole::Other);
+  for (int j : above)
+    b.set(j, JointRole::Other);
   b.set(pelvis, JointRole::Pelvis);
-  for (int j : spine) b.set(j, JointRole::Spine);
+  for (int j : spine)
+    b.set(j, JointRole::Spine);
 
   // Up: from the feet to the pelvis, else from the pelvis to the chest.
   glm::dvec3 up(0.0, 1.0, 0.0);
   if (legs.size() >= 1) {
     glm::dvec3 low(0.0);
-    for (int leg : legs) low += tree.farthest[std::size_t(leg)];
+    for (int leg : legs)
+      low += tree.farthest[std::size_t(leg)];
     up = tree.position[std::size_t(pelvis)] - low / double(legs.size());
   } else if (chest >= 0 && chest != pelvis) {
     up = tree.position[std::size_t(chest)] - tree.position[std::size_t(pelvis)];
@@ -748,8 +804,10 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
     }
     const std::size_t neckJoints = headAt;
     for (std::size_t i = 0; i < path.size(); ++i) {
-      if (i < neckJoints) b.set(path[i], JointRole::Neck);
-      else if (i == headAt) b.set(path[i], JointRole::Head);
+      if (i < neckJoints)
+        b.set(path[i], JointRole::Neck);
+      else if (i == headAt)
+        b.set(path[i], JointRole::Head);
     }
     const int head = path[headAt];
     headJoint = head;
@@ -758,13 +816,15 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
         b.set(c, JointRole::Helper);
         continue;
       }
-      if (headAt + 1 < path.size() && c == path[headAt + 1] && tree.names[std::size_t(c)].tag == Tag::Head) {
+      if (headAt + 1 < path.size() && c == path[headAt + 1] &&
+          tree.names[std::size_t(c)].tag == Tag::Head) {
         b.set(c, JointRole::Helper);
         continue;
       }
       b.fill(c, JointRole::Face, BodySide::Center);
     }
-    for (std::size_t i = 0; i < headAt; ++i) b.sideBranches(path[i], {path[i + 1]}, BodySide::Center);
+    for (std::size_t i = 0; i < headAt; ++i)
+      b.sideBranches(path[i], {path[i + 1]}, BodySide::Center);
   }
   for (std::size_t i = 0; i < spine.size(); ++i)
     b.sideBranches(spine[i], {i + 1 < spine.size() ? spine[i + 1] : neck}, BodySide::Center);
@@ -776,12 +836,14 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
     const std::vector<int> path = tree.longestPath(leg);
     const glm::dvec3 toe = tree.farthest[std::size_t(path.back())];
     // The foot's direction: from the last joint at the leg's bottom height to the toe tip.
-    forward += horizontal(toe - tree.position[std::size_t(path[path.size() > 1 ? path.size() - 2 : 0])]);
+    forward +=
+        horizontal(toe - tree.position[std::size_t(path[path.size() > 1 ? path.size() - 2 : 0])]);
   }
   if (glm::length(forward) < 0.01 * tree.size && headJoint >= 0) {
     for (int c : tree.children[std::size_t(headJoint)])
       if (roles.joints[std::size_t(c)].role == JointRole::Face)
-        forward += horizontal(tree.position[std::size_t(c)] - tree.position[std::size_t(headJoint)]);
+        forward +=
+            horizontal(tree.position[std::size_t(c)] - tree.position[std::size_t(headJoint)]);
   }
   if (glm::length(forward) < 0.01 * tree.size) {
     forward = horizontal(glm::dvec3(0.0, 0.0, 1.0));
@@ -793,18 +855,23 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
   // Arms.
   const glm::dvec3 chestAt = chest >= 0 ? tree.position[std::size_t(chest)] : glm::dvec3(0.0);
   std::array<BodySide, 2> armSides{BodySide::Left, BodySide::Right};
-  if (arms.size() == 2) armSides = limbSides(tree, arms[0], arms[1], chestAt, left);
+  if (arms.size() == 2)
+    armSides = limbSides(tree, arms[0], arms[1], chestAt, left);
   else if (arms.size() == 1) {
     const BodySide named = tree.names[std::size_t(arms[0])].side;
     armSides[0] = named != BodySide::Center ? named
-                  : glm::dot(tree.farthest[std::size_t(arms[0])] - chestAt, left) >= 0.0 ? BodySide::Left
-                                                                                         : BodySide::Right;
+                  : glm::dot(tree.farthest[std::size_t(arms[0])] - chestAt, left) >= 0.0
+                      ? BodySide::Left
+                      : BodySide::Right;
   }
   for (std::size_t a = 0; a < arms.size(); ++a) {
     std::vector<int> path;
     const int hand = findHand(tree, arms[a], path);
     const BodySide side = armSides[a];
-    classifyArm(b, path, hand >= 0 ? tree.position[std::size_t(hand)] : tree.farthest[std::size_t(path.back())], side);
+    classifyArm(b, path,
+                hand >= 0 ? tree.position[std::size_t(hand)]
+                          : tree.farthest[std::size_t(path.back())],
+                side);
     for (std::size_t i = 0; i < path.size(); ++i)
       b.sideBranches(path[i], {i + 1 < path.size() ? path[i + 1] : hand}, side);
     if (hand >= 0) {
@@ -822,21 +889,44 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
   }
   const glm::dvec3 pelvisAt = tree.position[std::size_t(pelvis)];
   std::array<BodySide, 2> legSides{BodySide::Left, BodySide::Right};
-  if (legs.size() == 2) legSides = limbSides(tree, legs[0], legs[1], pelvisAt, left);
+  if (legs.size() == 2)
+    legSides = limbSides(tree, legs[0], legs[1], pelvisAt, left);
   else if (legs.size() == 1)
-    legSides[0] = glm::dot(tree.farthest[std::size_t(legs[0])] - pelvisAt, left) >= 0.0 ? BodySide::Left : BodySide::Right;
-  for (std::size_t l = 0; l < legs.size(); ++l) classifyLeg(b, tree.longestPath(legs[l]), legSides[l], roles.feet);
+    legSides[0] = glm::dot(tree.farthest[std::size_t(legs[0])] - pelvisAt, left) >= 0.0
+                      ? BodySide::Left
+                      : BodySide::Right;
+  for (std::size_t l = 0; l < legs.size(); ++l)
+    classifyLeg(b, tree.longestPath(legs[l]), legSides[l], roles.feet);
   b.sideBranches(pelvis, {}, BodySide::Center);
 
   // Size along the up axis, as tall as an adult.
   double low = 1e300, high = -1e300;
-  for (const glm::dvec3& p : tree.position) low = std::min(low, glm::dot(p, roles.up)), high = std::max(high, glm::dot(p, roles.up));
+  for (const glm::dvec3& p : tree.position)
+    low = std::min(low, glm::dot(p, roles.up)), high = std::max(high, glm::dot(p, roles.up));
   for (const EndSite& e : skeleton.endSites) {
     const double h = glm::dot(tree.position[std::size_t(e.parent)] + e.offset, roles.up);
     low = std::min(low, h), high = std::max(high, h);
   }
   roles.unitPerCm = std::max(high - low, 1e-9) / kAdultHeightCm;
   roles.index(skeleton);
+  // Without feet or a head the height is not a person's: measure an arm instead, from the
+  // shoulder joint to the wrist (53 cm on an adult of 172).
+  const bool wholeBody =
+      roles.head >= 0 && (!roles.feet[kLeft].empty() || !roles.feet[kRight].empty());
+  for (std::size_t s = 0; s < 2 && !wholeBody; ++s) {
+    const auto& chain = roles.armChains[s];
+    const auto upper = std::find_if(chain.begin(), chain.end(), [&](int j) {
+      return roles.joints[std::size_t(j)].role == JointRole::UpperArm;
+    });
+    if (upper == chain.end() || roles.hands[s] < 0) continue;
+    double arm = 0.0;
+    for (auto it = upper + 1; it != chain.end(); ++it)
+      arm += tree.incoming[std::size_t(*it)];
+    if (arm > 0.0) {
+      roles.unitPerCm = arm / kAdultArmCm;
+      break;
+    }
+  }
   return roles;
 }
 
@@ -844,9 +934,12 @@ void SkeletonRoles::index(const Skeleton& skeleton) {
   pelvis = head = -1;
   hands = {-1, -1};
   spineChain.clear();
-  for (auto& chain : armChains) chain.clear();
-  for (auto& hand : fingers) hand.clear();
-  for (auto& foot : feet) foot.clear();
+  for (auto& chain : armChains)
+    chain.clear();
+  for (auto& hand : fingers)
+    hand.clear();
+  for (auto& foot : feet)
+    foot.clear();
   auto sideIndex = [](BodySide s) { return s == BodySide::Left ? kLeft : kRight; };
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const JointRoleInfo& info = joints[j];
@@ -865,7 +958,8 @@ void SkeletonRoles::index(const Skeleton& skeleton) {
       if (role(int(j)) == JointRole::Spine || role(int(j)) == JointRole::Neck) top = int(j);
   for (int j = top; j >= 0; j = skeleton.parents[std::size_t(j)]) {
     const JointRole r = role(j);
-    if (r == JointRole::Pelvis || r == JointRole::Spine || r == JointRole::Neck || r == JointRole::Head)
+    if (r == JointRole::Pelvis || r == JointRole::Spine || r == JointRole::Neck ||
+        r == JointRole::Head)
       spineChain.push_back(j);
     if (j == pelvis) break;
   }
@@ -874,8 +968,8 @@ void SkeletonRoles::index(const Skeleton& skeleton) {
   for (std::size_t s = 0; s < 2; ++s) {
     for (int j = hands[s]; j >= 0; j = skeleton.parents[std::size_t(j)]) {
       const JointRole r = role(j);
-      if (j != hands[s] && r != JointRole::Clavicle && r != JointRole::UpperArm && r != JointRole::Forearm &&
-          r != JointRole::Twist && r != JointRole::Helper)
+      if (j != hands[s] && r != JointRole::Clavicle && r != JointRole::UpperArm &&
+          r != JointRole::Forearm && r != JointRole::Twist && r != JointRole::Helper)
         break;
       armChains[s].push_back(j);
     }
@@ -887,8 +981,9 @@ void SkeletonRoles::index(const Skeleton& skeleton) {
         if (joints[j].role == JointRole::Finger && sideIndex(joints[j].side) == s &&
             joints[j].side != BodySide::Center && joints[j].finger == FingerName(f))
           chain.push_back(int(j));
-      std::sort(chain.begin(), chain.end(),
-                [&](int a, int c) { return joints[std::size_t(a)].segment < joints[std::size_t(c)].segment; });
+      std::sort(chain.begin(), chain.end(), [&](int a, int c) {
+        return joints[std::size_t(a)].segment < joints[std::size_t(c)].segment;
+      });
       if (!chain.empty()) fingers[s].push_back(chain);
     }
   }
@@ -896,14 +991,16 @@ void SkeletonRoles::index(const Skeleton& skeleton) {
 
 std::size_t SkeletonRoles::fingerJointCount(std::size_t side) const {
   std::size_t n = 0;
-  for (const auto& chain : fingers[side]) n += chain.size();
+  for (const auto& chain : fingers[side])
+    n += chain.size();
   return n;
 }
 
 std::vector<int> SkeletonRoles::fingerJoints() const {
   std::vector<int> out;
   for (const auto& hand : fingers)
-    for (const auto& chain : hand) out.insert(out.end(), chain.begin(), chain.end());
+    for (const auto& chain : hand)
+      out.insert(out.end(), chain.begin(), chain.end());
   return out;
 }
 
@@ -912,7 +1009,8 @@ double bindFloor(const Skeleton& skeleton, const glm::dvec3& up) {
   double low = 1e300;
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j) {
     const int parent = skeleton.parents[j];
-    position[j] = (parent >= 0 ? position[std::size_t(parent)] : glm::dvec3(0.0)) + skeleton.offsets[j];
+    position[j] =
+        (parent >= 0 ? position[std::size_t(parent)] : glm::dvec3(0.0)) + skeleton.offsets[j];
     low = std::min(low, glm::dot(position[j], up));
   }
   for (const EndSite& e : skeleton.endSites)

@@ -1,17 +1,16 @@
 #pragma once
 
+#include "core/Error.h"
+#include "core/motion/Motion.h"
+#include "core/motion/Skeleton.h"
+
 #include <array>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/vec3.hpp>
-
-#include "core/Error.h"
-#include "core/motion/Motion.h"
-#include "core/motion/Skeleton.h"
 
 // What each joint of a skeleton is in a human body, for every part of the tool that needs
 // to know (finger detection, the generated body, cameras, the floor, synthesis). Inferred
@@ -76,14 +75,16 @@ struct SkeletonRoles {
   std::vector<JointRoleInfo> joints; ///< one per skeleton joint
   glm::dvec3 up{0.0, 1.0, 0.0};      ///< a principal axis
   glm::dvec3 forward{0.0, 0.0, 1.0}; ///< horizontal, toward the toes (or the face)
-  double unitPerCm = 1.0;            ///< file units per centimetre (an adult of 172 cm)
+  double unitPerCm =
+      1.0; ///< file units per centimetre (an adult of 172 cm; without feet or head, an arm of 53)
 
   /// Derived from `joints` by index(): the joints of each structure, in topological order.
   int pelvis = -1;
   int head = -1;
-  std::vector<int> spineChain;              ///< pelvis, spine, neck and head joints up to the head
-  std::array<int, 2> hands{-1, -1};         ///< by kLeft / kRight
-  std::array<std::vector<int>, 2> armChains; ///< the hand and the limb joints above it, shoulder first
+  std::vector<int> spineChain;      ///< pelvis, spine, neck and head joints up to the head
+  std::array<int, 2> hands{-1, -1}; ///< by kLeft / kRight
+  std::array<std::vector<int>, 2>
+      armChains; ///< the hand and the limb joints above it, shoulder first
   /// Per hand, its fingers thumb..pinky (those it has), each from segment 1 outwards.
   std::array<std::vector<std::vector<int>>, 2> fingers;
   std::array<std::vector<int>, 2> feet; ///< foot and toe joints of each leg

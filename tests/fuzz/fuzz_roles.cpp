@@ -1,11 +1,11 @@
 // libFuzzer harness for roles files: any bytes over the Mixamo test skeleton must give roles
 // or an Error naming a line, never a crash or a hang. Run: scripts/fuzz SECONDS roles.
+#include "core/motion/BvhReader.h"
+#include "core/motion/JointRoles.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
-
-#include "core/motion/BvhReader.h"
-#include "core/motion/JointRoles.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const twh::Motion motion = twh::readBvh(TWH_ROLES_SKELETON).value().motion;

@@ -1,4 +1,5 @@
 #include "core/motion/ForwardKinematics.h"
+#include "core/motion/JointRoles.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/CameraPresets.h"
 
@@ -11,7 +12,9 @@ namespace {
 
 Scene demoScene(std::size_t frame) {
   static const Motion motion = generateDemoMotion({.seconds = 2.0, .seed = 5});
-  static const auto mesh = CharacterMesh::build(motion.skeleton).value();
+  static const auto mesh = CharacterMesh::build(motion.skeleton, inferJointRoles(motion.skeleton),
+                                                bindFloor(motion.skeleton, {0, 1, 0}))
+                               .value();
   Scene scene;
   scene.characters.push_back({mesh, worldPose(motion, frame), {0.8f, 0.7f, 0.6f}, {}});
   return scene;

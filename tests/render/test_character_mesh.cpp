@@ -1,5 +1,6 @@
 #include "core/motion/FingerDetection.h"
 #include "core/motion/ForwardKinematics.h"
+#include "core/motion/JointRoles.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/BodyParts.h"
 #include "render/CharacterMesh.h"
@@ -19,7 +20,9 @@ const Motion& demo() {
 }
 
 std::shared_ptr<const CharacterMesh> demoMesh() {
-  static const auto mesh = CharacterMesh::build(demo().skeleton).value();
+  static const auto mesh = CharacterMesh::build(demo().skeleton, inferJointRoles(demo().skeleton),
+                                                bindFloor(demo().skeleton, {0, 1, 0}))
+                               .value();
   return mesh;
 }
 
@@ -32,19 +35,24 @@ glm::vec3 skin(const SkinnedVertex& v, const std::vector<glm::mat4>& matrices) {
 
 } // namespace
 
-TEST_CASE("joint names are classified into body parts") {
-  CHECK(classifyJoint("b_r_index2") == BodyPart::Index);
-  CHECK(classifyJoint("LeftHandThumb1") == BodyPart::Thumb);
-  CHECK(classifyJoint("b_l_forearm") == BodyPart::Forearm);
-  CHECK(classifyJoint("b_r_wrist_twist") == BodyPart::Wrist);
-  CHECK(classifyJoint("b_r_wrist") == BodyPart::Hand);
-  CHECK(classifyJoint("b_l_upleg") == BodyPart::Thigh);
-  CHECK(classifyJoint("b_l_leg") == BodyPart::Shin);
-  CHECK(classifyJoint("b_tongue3") == BodyPart::Skipped);
-  CHECK(classifyJoint("b_r_eye") == BodyPart::Skipped);
-  CHECK(classifyJoint("body_world") == BodyPart::Skipped);
-  CHECK(classifyJoint("b_head") == BodyPart::Head);
-  CHECK(classifyJoint("mystery") == BodyPart::Other);
+TEST_CASE("joints get the body part of their role") {
+  const Skeleton& skeleton = demo().skeleton;
+  const std::vector<BodyPart> parts = bodyParts(skeleton, inferJointRoles(skeleton));
+  auto part = [&](const char* name) { return parts[std::size_t(skeleton.find(name))]; };
+  CHECK(part("b_r_index2") == BodyPart::Index);
+  CHECK(part("b_l_thumb1") == BodyPart::Thumb);
+  CHECK(part("b_l_forearm") == BodyPart::Forearm);
+  CHECK(part("b_l_arm_twist") == BodyPart::UpperArm); // rolls the upper arm
+  CHECK(part("b_r_wrist_twist") == BodyPart::Wrist);  // the twist before the hand
+  CHECK(part("b_r_wrist") == BodyPart::Hand);
+  CHECK(part("b_l_upleg") == BodyPart::Thigh);
+  CHECK(part("b_l_leg") == BodyPart::Shin);
+  CHECK(part("b_tongue3") == BodyPart::Skipped);
+  CHECK(part("b_r_eye") == BodyPart::Skipped);
+  CHECK(part("p_navel") == BodyPart::Skipped);
+  CHECK(part("body_world") == BodyPart::Skipped); // above the pelvis
+  CHECK(part("b_head") == BodyPart::Head);
+  CHECK(part("b_head_null") == BodyPart::Head); // the head's top marker
 }
 
 TEST_CASE("the body mesh has valid skinning weights over at most four bones") {
@@ -168,7 +176,8 @@ TEST_CASE("the body faces the feet and stands on the floor at TWH's scale") {
 
 TEST_CASE("skeletons the renderer cannot draw are refused") {
   Skeleton empty;
-  CHECK_FALSE(CharacterMesh::build(empty).ok());
+  CHECK_FALSE(
+      CharacterMesh::build(empty, inferJointRoles(empty), bindFloor(empty, {0, 1, 0})).ok());
 
   Skeleton chain;
   for (int j = 0; j < 300; ++j) {
@@ -178,7 +187,8 @@ TEST_CASE("skeletons the renderer cannot draw are refused") {
     chain.channels.push_back({});
   }
   REQUIRE(chain.validate() == std::nullopt);
-  const auto result = CharacterMesh::build(chain);
+  const auto result =
+      CharacterMesh::build(chain, inferJointRoles(chain), bindFloor(chain, {0, 1, 0}));
   REQUIRE_FALSE(result.ok());
   CHECK(result.error().message.find("256") != std::string::npos);
 }
@@ -191,7 +201,8 @@ TEST_CASE("an unknown skeleton still gets a body of tubes") {
   skeleton.channels.resize(3);
   skeleton.endSites.push_back({2, {0, 20, 0}});
   REQUIRE(skeleton.validate() == std::nullopt);
-  const auto mesh = CharacterMesh::build(skeleton);
+  const auto mesh =
+      CharacterMesh::build(skeleton, inferJointRoles(skeleton), bindFloor(skeleton, {0, 1, 0}));
   REQUIRE(mesh.ok());
   CHECK(mesh.value()->body().count > 0);
   CHECK(mesh.value()->skeleton().count > 0);

@@ -1,4 +1,5 @@
 #include "core/motion/ForwardKinematics.h"
+#include "core/motion/JointRoles.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/DyadPlacement.h"
 
@@ -13,7 +14,10 @@ namespace {
 struct Pair {
   Motion first = generateDemoMotion({.seconds = 1.0, .seed = 3, .takeNumber = 1});
   Motion second = generateDemoMotion({.seconds = 1.0, .seed = 3, .takeNumber = 2});
-  std::shared_ptr<const CharacterMesh> mesh = CharacterMesh::build(first.skeleton).value();
+  std::shared_ptr<const CharacterMesh> mesh =
+      CharacterMesh::build(first.skeleton, inferJointRoles(first.skeleton),
+                           bindFloor(first.skeleton, {0, 1, 0}))
+          .value();
 };
 
 glm::dvec3 hips(const CharacterMesh& mesh, const std::vector<Transform>& pose) {

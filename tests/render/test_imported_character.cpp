@@ -1,5 +1,6 @@
 #include "core/motion/BvhReader.h"
 #include "core/motion/ForwardKinematics.h"
+#include "core/motion/JointRoles.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/CameraPresets.h"
 #include "render/ImportedCharacter.h"
@@ -77,7 +78,9 @@ TEST_CASE("joint names are matched without namespaces, case and punctuation") {
 }
 
 TEST_CASE("a skinned glTF binds by name, is retargeted and follows the pose") {
-  auto mesh = importCharacter(kData / "three-joint.gltf", column().skeleton);
+  auto mesh =
+      importCharacter(kData / "three-joint.gltf", column().skeleton,
+                      inferJointRoles(column().skeleton), bindFloor(column().skeleton, {0, 1, 0}));
   REQUIRE(mesh.ok());
   // 7 square rings and two caps: 28 vertices, 52 triangles, plus the generated skeleton view.
   CHECK(mesh.value()->body().count == 52 * 3);
@@ -117,7 +120,8 @@ TEST_CASE("a skinned glTF binds by name, is retargeted and follows the pose") {
 
 TEST_CASE("a model that misses the body's joints is refused with the file and the joints") {
   const Motion demo = generateDemoMotion({.seconds = 0.5, .seed = 3});
-  auto mesh = importCharacter(kData / "three-joint.gltf", demo.skeleton);
+  auto mesh = importCharacter(kData / "three-joint.gltf", demo.skeleton,
+                              inferJointRoles(demo.skeleton), bindFloor(demo.skeleton, {0, 1, 0}));
   REQUIRE_FALSE(mesh.ok());
   const std::string text = mesh.error().text();
   INFO(text);
@@ -127,12 +131,16 @@ TEST_CASE("a model that misses the body's joints is refused with the file and th
 }
 
 TEST_CASE("files without a skinned mesh are refused") {
-  auto plain = importCharacter(kData / "plain-triangle.obj", column().skeleton);
+  auto plain =
+      importCharacter(kData / "plain-triangle.obj", column().skeleton,
+                      inferJointRoles(column().skeleton), bindFloor(column().skeleton, {0, 1, 0}));
   REQUIRE_FALSE(plain.ok());
   CHECK(plain.error().text() == (kData / "plain-triangle.obj").string() +
                                     ": has no skinned mesh: a character model needs a mesh "
                                     "bound to named bones");
-  auto missing = importCharacter(kData / "no-such-model.gltf", column().skeleton);
+  auto missing =
+      importCharacter(kData / "no-such-model.gltf", column().skeleton,
+                      inferJointRoles(column().skeleton), bindFloor(column().skeleton, {0, 1, 0}));
   REQUIRE_FALSE(missing.ok());
   CHECK(missing.error().text().find("no-such-model.gltf") != std::string::npos);
 }

@@ -1,5 +1,6 @@
 #include "core/motion/FingerDetection.h"
 #include "core/motion/ForwardKinematics.h"
+#include "core/motion/JointRoles.h"
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/CameraPresets.h"
 #include "render/CpuFxaa.h"
@@ -46,7 +47,9 @@ const Motion& demo() {
 }
 
 std::shared_ptr<const CharacterMesh> demoMesh() {
-  static const auto mesh = CharacterMesh::build(demo().skeleton).value();
+  static const auto mesh = CharacterMesh::build(demo().skeleton, inferJointRoles(demo().skeleton),
+                                                bindFloor(demo().skeleton, {0, 1, 0}))
+                               .value();
   return mesh;
 }
 

@@ -1,14 +1,12 @@
-#include <catch2/catch.hpp>
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <glm/geometric.hpp>
-
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
 #include "core/motion/JointRoles.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <sstream>
 
 using namespace twh;
 namespace fs = std::filesystem;
@@ -34,7 +32,8 @@ std::string readText(const fs::path& path) {
 std::string describe(const Skeleton& skeleton, const SkeletonRoles& roles, std::size_t j) {
   const JointRoleInfo& info = roles.joints[j];
   const bool finger = info.role == JointRole::Finger;
-  return skeleton.names[j] + " " + std::string(roleName(info.role)) + " " + std::string(sideName(info.side)) + " " +
+  return skeleton.names[j] + " " + std::string(roleName(info.role)) + " " +
+         std::string(sideName(info.side)) + " " +
          (finger ? std::string(fingerName(info.finger)) : "-") + " " +
          (finger ? std::to_string(info.segment) : "-");
 }
@@ -42,8 +41,8 @@ std::string describe(const Skeleton& skeleton, const SkeletonRoles& roles, std::
 } // namespace
 
 TEST_CASE("every naming family gets the roles an expert gives it, joint by joint") {
-  for (const char* stem : {"twh", "mixamo", "cmu", "biovision", "humanik", "optitrack", "xsens", "blender",
-                           "no_left_hand", "upper_body", "renamed"}) {
+  for (const char* stem : {"twh", "mixamo", "cmu", "biovision", "humanik", "optitrack", "xsens",
+                           "blender", "no_left_hand", "upper_body", "renamed"}) {
     INFO(stem);
     const Motion motion = readFamily(stem);
     const SkeletonRoles roles = inferJointRoles(motion.skeleton);
@@ -55,7 +54,8 @@ TEST_CASE("every naming family gets the roles an expert gives it, joint by joint
       std::istringstream words(line);
       std::string name, role, side, finger, segment;
       words >> name >> role >> side >> finger >> segment;
-      CHECK(describe(motion.skeleton, roles, j) == name + " " + role + " " + side + " " + finger + " " + segment);
+      CHECK(describe(motion.skeleton, roles, j) ==
+            name + " " + role + " " + side + " " + finger + " " + segment);
     }
     CHECK(j == motion.skeleton.jointCount());
   }
@@ -94,7 +94,8 @@ TEST_CASE("names settle what the chain leaves open and say so") {
   const Motion twh = readFamily("twh");
   const SkeletonRoles twhRoles = inferJointRoles(twh.skeleton);
   // Which of two coincident joints is the twist only the name can tell.
-  CHECK(twhRoles.joints[std::size_t(twh.skeleton.find("b_r_foot_twist"))].source == RoleSource::Name);
+  CHECK(twhRoles.joints[std::size_t(twh.skeleton.find("b_r_foot_twist"))].source ==
+        RoleSource::Name);
   CHECK(twhRoles.joints[std::size_t(twh.skeleton.find("b_r_upleg"))].source == RoleSource::Chain);
 }
 
@@ -103,7 +104,8 @@ TEST_CASE("the structures read from the roles: chains, hands, fingers, stance") 
   const SkeletonRoles roles = inferJointRoles(twh.skeleton);
   auto names = [&](const std::vector<int>& joints) {
     std::string out;
-    for (int j : joints) out += (out.empty() ? "" : " ") + twh.skeleton.names[std::size_t(j)];
+    for (int j : joints)
+      out += (out.empty() ? "" : " ") + twh.skeleton.names[std::size_t(j)];
     return out;
   };
   CHECK(names(roles.spineChain) == "b_root b_spine0 b_spine1 b_spine2 b_spine3 b_neck0 b_head");
@@ -131,7 +133,8 @@ TEST_CASE("the structures read from the roles: chains, hands, fingers, stance") 
 }
 
 TEST_CASE("finger capture is found whatever the fingers are called") {
-  for (const char* stem : {"mixamo", "biovision", "humanik", "optitrack", "xsens", "blender", "renamed"}) {
+  for (const char* stem :
+       {"mixamo", "biovision", "humanik", "optitrack", "xsens", "blender", "renamed"}) {
     INFO(stem);
     const FingerStatus status = detectFingers(readFamily(stem));
     CHECK(status.jointCount >= 30);
@@ -143,7 +146,8 @@ TEST_CASE("finger capture is found whatever the fingers are called") {
 TEST_CASE("the floor is where the feet are over the take, not where the OFFSETs put them") {
   // Every family but TWH has a root OFFSET of 0 and its height in Yposition: the bind pose
   // stands with the hips at 0 and the feet far below, the motion with the toes at 0.
-  for (const char* stem : {"mixamo", "cmu", "biovision", "humanik", "optitrack", "xsens", "blender"}) {
+  for (const char* stem :
+       {"mixamo", "cmu", "biovision", "humanik", "optitrack", "xsens", "blender"}) {
     INFO(stem);
     const Motion motion = readFamily(stem);
     const SkeletonRoles roles = inferJointRoles(motion.skeleton);
@@ -168,7 +172,8 @@ TEST_CASE("the floor ignores a few frames with the feet far below it") {
   const std::size_t width = motion.skeleton.channelCount;
   std::vector<double> first(motion.values.begin(), motion.values.begin() + std::ptrdiff_t(width));
   motion.values.clear();
-  for (int f = 0; f < 100; ++f) motion.values.insert(motion.values.end(), first.begin(), first.end());
+  for (int f = 0; f < 100; ++f)
+    motion.values.insert(motion.values.end(), first.begin(), first.end());
   motion.frameCount = 100;
   const int y = motion.skeleton.sampling[0].position[1];
   motion.frame(10)[std::size_t(y)] -= 100.0;
@@ -185,20 +190,24 @@ TEST_CASE("a roles file overrides what it names and only that") {
      "source": "file"}
   ]
 })";
-  auto roles = applyRoleOverrides(motion.skeleton, inferJointRoles(motion.skeleton), text, "take.roles.json");
+  auto roles = applyRoleOverrides(motion.skeleton, inferJointRoles(motion.skeleton), text,
+                                  "take.roles.json");
   REQUIRE(roles.ok());
   const auto& spine2 = roles->joints[std::size_t(motion.skeleton.find("mixamorig:Spine2"))];
   CHECK(spine2.role == JointRole::Neck);
   CHECK(spine2.source == RoleSource::File);
   CHECK(roles->fingers[kLeft][0].size() == 4);
-  CHECK(roles->joints[std::size_t(motion.skeleton.find("mixamorig:Spine1"))].source == RoleSource::Chain);
+  CHECK(roles->joints[std::size_t(motion.skeleton.find("mixamorig:Spine1"))].source ==
+        RoleSource::Chain);
 
   // A role one joint may hold moves to the file's joint; the inferred holder gives it up.
   auto moved = applyRoleOverrides(motion.skeleton, inferJointRoles(motion.skeleton),
-                                  R"({"joints": [{"name": "mixamorig:Spine", "role": "pelvis"}]})", "r.json");
+                                  R"({"joints": [{"name": "mixamorig:Spine", "role": "pelvis"}]})",
+                                  "r.json");
   REQUIRE(moved.ok());
   CHECK(moved->pelvis == motion.skeleton.find("mixamorig:Spine"));
-  CHECK(moved->joints[std::size_t(motion.skeleton.find("mixamorig:Hips"))].role == JointRole::Other);
+  CHECK(moved->joints[std::size_t(motion.skeleton.find("mixamorig:Hips"))].role ==
+        JointRole::Other);
 }
 
 TEST_CASE("a roles file beside the take is read, and --roles wins over it") {
@@ -207,14 +216,18 @@ TEST_CASE("a roles file beside the take is read, and --roles wins over it") {
   const fs::path bvh = dir / "take.bvh";
   fs::copy_file(kFamilies / "mixamo.bvh", bvh, fs::copy_options::overwrite_existing);
   const Motion motion = readFamily("mixamo");
-  std::ofstream(bvh.string() + ".roles.json") << R"({"joints": [{"name": "mixamorig:Neck", "role": "spine"}]})";
+  std::ofstream(bvh.string() + ".roles.json")
+      << R"({"joints": [{"name": "mixamorig:Neck", "role": "spine"}]})";
   auto beside = loadJointRoles(motion.skeleton, bvh.string());
   REQUIRE(beside.ok());
-  CHECK(beside->joints[std::size_t(motion.skeleton.find("mixamorig:Neck"))].role == JointRole::Spine);
-  std::ofstream(dir / "other.json") << R"({"joints": [{"name": "mixamorig:Neck", "role": "helper"}]})";
+  CHECK(beside->joints[std::size_t(motion.skeleton.find("mixamorig:Neck"))].role ==
+        JointRole::Spine);
+  std::ofstream(dir / "other.json")
+      << R"({"joints": [{"name": "mixamorig:Neck", "role": "helper"}]})";
   auto given = loadJointRoles(motion.skeleton, bvh.string(), (dir / "other.json").string());
   REQUIRE(given.ok());
-  CHECK(given->joints[std::size_t(motion.skeleton.find("mixamorig:Neck"))].role == JointRole::Helper);
+  CHECK(given->joints[std::size_t(motion.skeleton.find("mixamorig:Neck"))].role ==
+        JointRole::Helper);
   auto absent = loadJointRoles(motion.skeleton, bvh.string(), (dir / "absent.json").string());
   REQUIRE_FALSE(absent.ok());
   CHECK(absent.error().text() == (dir / "absent.json").string() + ": cannot read the roles file");
@@ -229,9 +242,11 @@ TEST_CASE("every malformed roles file is refused with its line and what was expe
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path().filename().string());
     std::string expected = readText(fs::path(entry.path()).replace_extension(".expected"));
-    while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+    while (!expected.empty() && expected.back() == '\n')
+      expected.pop_back();
     auto roles = loadJointRoles(motion.skeleton, "", entry.path().string());
-    CHECK((roles ? std::string("(accepted)") : roles.error().text()) == entry.path().string() + expected);
+    CHECK((roles ? std::string("(accepted)") : roles.error().text()) ==
+          entry.path().string() + expected);
     ++checked;
   }
   CHECK(checked >= 16);
