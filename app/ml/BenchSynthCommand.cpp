@@ -24,8 +24,9 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 /// normalised inputs and outputs at 10 fps, each normalised over the take itself.
 struct BenchTake {
   std::size_t frames = 0;
-  std::vector<float> inputs;  ///< frames * kInputDim
-  std::vector<float> outputs; ///< frames * kOutputDim
+  std::size_t inputDim = 0, outputDim = 0;
+  std::vector<float> inputs;  ///< frames * inputDim
+  std::vector<float> outputs; ///< frames * outputDim
 };
 
 Result<BenchTake> benchTake(double seconds) {
@@ -35,12 +36,16 @@ Result<BenchTake> benchTake(double seconds) {
   auto track = extractFeatures(demo.voice);
   if (!track) return track.error();
   const FeatureTrack audio10 = resampleTrack(*track, int(kModelFps));
-  auto frames = extractTakeFrames(demo.motion, &audio10, "demo take");
-  if (!frames) return frames.error();
-  DistalAxisEstimator axes;
-  axes.add(*frames);
-  BenchTake take{frames->frames, std::move(frames->inputs), encodeOutputs(*frames, axes.axes())};
-  for (auto [values, dim] : {std::pair{&take.inputs, kInputDim}, {&take.outputs, kOutputDim}}) {
+  auto layout =
+      makeSynthesisLayout(demo.motion.skeleton, inferJointRoles(demo.motion.skeleton), "demo take");
+  if (!layout) return layout.error();
+  TakeFrames frames = extractTakeFrames(demo.motion, *layout, &audio10);
+  DistalAxisEstimator axes(*layout);
+  axes.add(frames);
+  BenchTake take{frames.frames, layout->inputDim(), layout->outputDim(), std::move(frames.inputs),
+                 encodeOutputs(frames, *layout, axes.axes())};
+  for (auto [values, dim] :
+       {std::pair{&take.inputs, take.inputDim}, {&take.outputs, take.outputDim}}) {
     NormalisationBuilder stats(dim);
     stats.add(*values);
     stats.build().normalise(*values);
@@ -58,11 +63,12 @@ TrainBatch trainBatch(const BenchTake& take, const FingerModel& model) {
   const std::size_t length = batch.history + batch.steps, starts = take.frames - length + 1;
   for (std::size_t b = 0; b < batch.batch; ++b) {
     const std::size_t first = (b * batch.steps) % starts;
-    batch.inputs.insert(batch.inputs.end(), take.inputs.begin() + first * kInputDim,
-                        take.inputs.begin() + (first + length) * kInputDim);
+    const auto in = std::ptrdiff_t(take.inputDim), out = std::ptrdiff_t(take.outputDim);
+    batch.inputs.insert(batch.inputs.end(), take.inputs.begin() + std::ptrdiff_t(first) * in,
+                        take.inputs.begin() + std::ptrdiff_t(first + length) * in);
     batch.targets.insert(batch.targets.end(),
-                         take.outputs.begin() + (first + batch.history) * kOutputDim,
-                         take.outputs.begin() + (first + length) * kOutputDim);
+                         take.outputs.begin() + std::ptrdiff_t(first + batch.history) * out,
+                         take.outputs.begin() + std::ptrdiff_t(first + length) * out);
   }
   return batch;
 }
@@ -109,10 +115,10 @@ int runBenchSynth(const std::vector<std::string>& args) {
   std::fflush(stdout);
   double slowest = 1e30;
   for (Architecture arch : {Architecture::Tcn, Architecture::Lstm, Architecture::Vrnn}) {
-    const ModelSpec spec = makeModelSpec(arch, *preset);
+    const ModelSpec spec = makeModelSpec(arch, *preset, take->inputDim, take->outputDim);
     auto model = createFingerModel(spec, 1);
     model->setExactRecurrence(cmd.has("exact"));
-    model->synthesize({take->inputs.data(), 20 * kInputDim}, 20, 1); // warm-up
+    model->synthesize({take->inputs.data(), 20 * take->inputDim}, 20, 1); // warm-up
     const auto start = std::chrono::steady_clock::now();
     model->synthesize(take->inputs, take->frames, 1);
     const double ratio = seconds / secondsSince(start);

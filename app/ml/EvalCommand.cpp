@@ -74,7 +74,8 @@ Result<FingerBaselines> loadBaselines(const fs::path& folder) {
     auto frames = cache.load(p.bvh, p.wav);
     if (!frames) frames = loadTakeFrames(p.bvh, p.wav); // e.g. a read-only training folder
     if (!frames) return frames.error();
-    baselines.add(*frames);
+    if (auto added = baselines.add(*frames); !added)
+      return Error{p.bvh.string(), 0, added.error().message};
   }
   if (baselines.frames() == 0)
     return Error{folder.string(), 0, "no take with finger capture to build the baselines from"};
@@ -191,9 +192,10 @@ int runEval(const std::vector<std::string>& args) {
       if (!track) return failUsage(track.error().text());
       audio10 = resampleTrack(*track, int(kModelFps));
     }
-    auto frames = extractTakeFrames(captured, audio10 ? &*audio10 : nullptr, file);
-    if (!frames) return failUsage(frames.error().text());
-    if (!frames->hasFingers) {
+    auto layout = loadSynthesisLayout(captured.skeleton, file);
+    if (!layout) return failUsage(layout.error().text());
+    const auto frames = extractTakeFrames(captured, *layout, audio10 ? &*audio10 : nullptr);
+    if (!frames.hasFingers) {
       std::cerr << "note: skipping " << p.bvh.filename().string() << ": no finger capture\n";
       continue;
     }
@@ -201,18 +203,21 @@ int runEval(const std::vector<std::string>& args) {
       auto synthesized =
           synthesizeFingers(synthesizers[m], captured, audio10 ? &*audio10 : nullptr, seed, file);
       if (!synthesized) return failUsage(synthesized.error().text());
-      if (auto added = models[m].scores.add(*synthesized, captured, file); !added)
+      if (auto added = models[m].scores.add(*synthesized, captured, *layout, file); !added)
         return failUsage(added.error().text());
     }
     const auto nearestStart = std::chrono::steady_clock::now();
-    const std::vector<glm::dquat> nearest = baselines->nearestNeighbour(*frames);
+    if (frames.layoutFingerprint != baselines->layout())
+      return failUsage(file + ": its skeleton's joints differ from those of the baselines' "
+                              "training takes");
+    const std::vector<glm::dquat> nearest = baselines->nearestNeighbour(frames);
     nearestSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - nearestStart).count();
-    for (auto [method, rotations] : {std::pair{&references[0], baselines->meanPose(frames->frames)},
+    for (auto [method, rotations] : {std::pair{&references[0], baselines->meanPose(frames.frames)},
                                      std::pair{&references[1], nearest}}) {
-      auto written = writeFingerRotations(captured, rotations, frames->frames);
+      auto written = writeFingerRotations(captured, layout->fingers, rotations, frames.frames);
       if (!written) return failUsage(written.error().text());
-      if (auto added = method->scores.add(*written, captured, file); !added)
+      if (auto added = method->scores.add(*written, captured, *layout, file); !added)
         return failUsage(added.error().text());
     }
     ++takes;

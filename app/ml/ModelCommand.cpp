@@ -42,7 +42,8 @@ int runModel(const std::vector<std::string>& args) {
       return failUsage("--arch must be tcn, lstm or vrnn, not '" + *cmd.value("arch") + "'");
     const auto preset = parsePreset(cmd.value("preset").value_or("small"));
     if (!preset) return failUsage("--preset must be paper or small");
-    const ModelSpec spec = makeModelSpec(*arch, *preset);
+    const SynthesisLayout& twh = twhSynthesisSkeleton().layout;
+    const ModelSpec spec = makeModelSpec(*arch, *preset, twh.inputDim(), twh.outputDim());
     out["architecture"] = architectureName(*arch);
     out["preset"] = presetName(*preset);
     out["sizes"] = {{"hidden", spec.sizes.hidden},

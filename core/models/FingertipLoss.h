@@ -13,9 +13,10 @@ namespace twh {
 /// distal axes; the chains' offsets come from the training skeleton.
 struct FingertipLoss {
   double weight = 0.0; ///< > 0
+  SynthesisLayout layout;
   FingerChains chains;
-  DistalAxes axes{};
-  Normalisation outputs; ///< of kOutputDim values
+  DistalAxes axes;
+  Normalisation outputs; ///< of layout.outputDim() values
 };
 
 } // namespace twh

@@ -11,19 +11,21 @@ Result<nlohmann::ordered_json> enableFingertipLoss(FingerModel& model, double we
                                                    const Normalisation& outputs) {
   auto take = readBvh(bvh);
   if (!take) return take.error();
-  auto chains = readFingerChains(take->motion, bvh.string());
+  auto layout = loadSynthesisLayout(take->motion.skeleton, bvh.string());
+  if (!layout) return layout.error();
+  auto chains = readFingerChains(take->motion, *layout, bvh.string());
   if (!chains) return chains.error();
-  if (auto refused = model.useFingertipLoss({weight, *chains, axes, outputs}))
+  if (auto refused = model.useFingertipLoss({weight, *layout, *chains, axes, outputs}))
     return Error{"", 0, *refused};
-  const std::vector<std::string> names = fingerJointNames();
+  const std::vector<std::string>& names = layout->fingerNames;
   nlohmann::ordered_json joints, tips;
-  for (std::size_t i = 0; i < kFingerJointCount; ++i)
+  for (std::size_t i = 0; i < names.size(); ++i)
     joints[names[i]] = {chains->joints[i].x, chains->joints[i].y, chains->joints[i].z};
-  for (std::size_t hand = 0; hand < 2; ++hand)
-    for (std::size_t c = 0; c < kChainLast.size(); ++c) {
-      const glm::dvec3& tip = chains->tips[hand * kChainLast.size() + c];
-      tips[names[hand * 16 + std::size_t(kChainLast[c])]] = {tip.x, tip.y, tip.z};
-    }
+  for (std::size_t c = 0; c < layout->chains.size(); ++c) {
+    const FingerChainRange& chain = layout->chains[c];
+    const glm::dvec3& tip = chains->tips[c];
+    tips[names[chain.first + chain.count - 1]] = {tip.x, tip.y, tip.z};
+  }
   return nlohmann::ordered_json{{"weight", weight},
                                 {"skeleton", bvh.filename().string()},
                                 {"joint_offsets", joints},

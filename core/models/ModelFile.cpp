@@ -9,6 +9,7 @@ namespace twh {
 Result<Done> saveModelFile(const std::filesystem::path& path, FingerSynthesizer& synthesizer) {
   ModelFileContents contents;
   contents.spec = synthesizer.model->spec();
+  contents.skeleton = synthesizer.skeleton;
   contents.axes = synthesizer.axes;
   contents.inputs = synthesizer.inputs;
   contents.outputs = synthesizer.outputs;
@@ -45,6 +46,7 @@ Result<FingerSynthesizer> loadModelFile(const std::filesystem::path& path) {
     std::memcpy(params[i].data, contents->data.data() + tensors[i].offset,
                 params[i].count * sizeof(float));
   }
+  out.skeleton = std::move(contents->skeleton);
   out.axes = contents->axes;
   out.inputs = std::move(contents->inputs);
   out.outputs = std::move(contents->outputs);

@@ -15,10 +15,12 @@
 
 namespace twh {
 
-/// A trained model with everything inference needs: the network, the distal axes and
-/// both normalisations, and the training summary (a JSON object as text, kept verbatim).
+/// A trained model with everything inference needs: the network, the skeleton it was
+/// trained on and its layout, the distal axes and both normalisations, and the training
+/// summary (a JSON object as text, kept verbatim).
 struct FingerSynthesizer {
   std::unique_ptr<FingerModel> model;
+  SynthesisSkeleton skeleton = twhSynthesisSkeleton();
   DistalAxes axes{};
   Normalisation inputs;
   Normalisation outputs;

@@ -19,33 +19,23 @@ using Json = nlohmann::ordered_json;
 constexpr char kMagic[8] = {'T', 'W', 'H', 'M', 'O', 'D', 'E', 'L'};
 constexpr std::size_t kPreamble = 20;
 
-std::vector<std::string> distalJointNames() {
-  const std::vector<std::string> fingers = fingerJointNames();
-  std::vector<std::string> names;
-  for (std::size_t hand = 0; hand < 2; ++hand)
-    for (int k : kDistalFingers)
-      names.push_back(fingers[hand * 16 + std::size_t(k)]);
-  return names;
-}
-
 Json sizesJson(const ModelSizes& s) {
   return {
       {"hidden", s.hidden}, {"recurrent", s.recurrent}, {"latent", s.latent}, {"layers", s.layers}};
 }
 
-Json layoutJson(const DistalAxes& axes) {
+Json layoutJson(const SynthesisLayout& from, const DistalAxes& axes) {
   Json layout;
   layout["fps"] = kModelFps;
   layout["pipeline_version"] = kPipelineVersion;
-  layout["input_dim"] = kInputDim;
-  layout["output_dim"] = kOutputDim;
-  layout["upper_body_joints"] =
-      std::vector<std::string>(kUpperBodyJoints.begin(), kUpperBodyJoints.end());
-  layout["finger_joints"] = fingerJointNames();
-  layout["inputs"] = inputNames();
-  layout["outputs"] = outputNames();
+  layout["input_dim"] = from.inputDim();
+  layout["output_dim"] = from.outputDim();
+  layout["upper_body_joints"] = from.upperBodyNames;
+  layout["finger_joints"] = from.fingerNames;
+  layout["inputs"] = from.inputNames();
+  layout["outputs"] = from.outputNames();
   Json distal = Json::array();
-  const auto names = distalJointNames();
+  const auto names = from.distalNames();
   for (std::size_t i = 0; i < axes.size(); ++i)
     distal.push_back({{"joint", names[i]}, {"axis", {axes[i].x, axes[i].y, axes[i].z}}});
   layout["distal_axes"] = distal;
@@ -76,15 +66,107 @@ std::optional<std::string> readFloats(const Json& j, const char* key, std::size_
   return std::nullopt;
 }
 
-/// Architecture, preset, sizes and the layout names; fills the spec on success.
-std::optional<std::string> checkSpec(const Json& header, ModelSpec& spec) {
+Json skeletonJson(const SynthesisSkeleton& model) {
+  const Skeleton& skeleton = model.skeleton;
+  Json joints = Json::array();
+  for (std::size_t j = 0; j < skeleton.jointCount(); ++j) {
+    const JointRoleInfo& info = model.layout.roles.joints[j];
+    const glm::dvec3& o = skeleton.offsets[j];
+    joints.push_back({{"name", skeleton.names[j]},
+                      {"parent", skeleton.parents[j]},
+                      {"offset", {o.x, o.y, o.z}},
+                      {"role", roleName(info.role)},
+                      {"side", sideName(info.side)},
+                      {"finger", fingerName(info.finger)},
+                      {"segment", info.segment}});
+  }
+  Json endSites = Json::array();
+  for (const EndSite& e : skeleton.endSites)
+    endSites.push_back({{"parent", e.parent}, {"offset", {e.offset.x, e.offset.y, e.offset.z}}});
+  return {{"joints", joints}, {"end_sites", endSites}};
+}
+
+/// A joint index at `key` of `j` in [lowest, below); nullopt otherwise.
+std::optional<int> jointIndex(const Json& j, const char* key, int lowest, std::size_t below) {
+  const Json v = j.value(key, Json());
+  if (!v.is_number_integer()) return std::nullopt;
+  const auto index = v.get<std::int64_t>();
+  if (index < lowest || index >= std::int64_t(below)) return std::nullopt;
+  return int(index);
+}
+
+std::optional<std::string> readOffset(const Json& j, glm::dvec3& out) {
+  std::vector<double> offset;
+  if (auto problem = readFloats(j, "offset", 3, offset)) return problem;
+  out = glm::dvec3(offset[0], offset[1], offset[2]);
+  return std::nullopt;
+}
+
+/// The training skeleton; the TWH skeleton when the header has none.
+std::optional<std::string> readSkeleton(const Json& header, SynthesisSkeleton& out) {
+  if (!header.contains("skeleton")) {
+    out = twhSynthesisSkeleton();
+    return std::nullopt;
+  }
+  const Json& json = header["skeleton"];
+  const Json& joints = json.value("joints", Json());
+  const Json& endSites = json.value("end_sites", Json());
+  if (!joints.is_array() || joints.empty() || !endSites.is_array())
+    return "skeleton: expected joints and end_sites";
+  Skeleton skeleton;
+  SkeletonRoles roles;
+  std::set<std::string> names;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const Json& joint = joints[j];
+    const std::string what = "skeleton joint " + std::to_string(j);
+    const std::string name = joint.value("name", "");
+    if (name.empty() || !names.insert(name).second)
+      return what + ": a name of its own is needed";
+    const auto parent = jointIndex(joint, "parent", -1, j);
+    if (!parent) return what + ": parent must be -1 or an earlier joint";
+    glm::dvec3 offset;
+    if (auto problem = readOffset(joint, offset)) return what + ": " + *problem;
+    const auto role = parseRole(joint.value("role", ""));
+    const auto side = parseSide(joint.value("side", ""));
+    const auto finger = parseFinger(joint.value("finger", ""));
+    const auto segment = wholeNumber(joint, "segment");
+    if (!role || !side || !finger || !segment || *segment > 4)
+      return what + ": unknown role, side, finger or segment";
+    skeleton.names.push_back(name);
+    skeleton.parents.push_back(*parent);
+    skeleton.offsets.push_back(offset);
+    skeleton.channels.emplace_back();
+    roles.joints.push_back({*role, *side, *finger, std::uint8_t(*segment), RoleSource::File});
+  }
+  for (std::size_t e = 0; e < endSites.size(); ++e) {
+    EndSite site;
+    const auto parent = jointIndex(endSites[e], "parent", 0, joints.size());
+    if (!parent) return "skeleton end site " + std::to_string(e) + ": parent is not a joint";
+    site.parent = *parent;
+    if (auto problem = readOffset(endSites[e], site.offset))
+      return "skeleton end site " + std::to_string(e) + ": " + *problem;
+    skeleton.endSites.push_back(site);
+  }
+  roles.index(skeleton);
+  auto layout = makeSynthesisLayout(skeleton, std::move(roles), "");
+  if (!layout) return "skeleton: " + layout.error().message;
+  out = {std::move(skeleton), std::move(*layout)};
+  return std::nullopt;
+}
+
+/// Architecture, preset, skeleton, sizes and the layout names; fills the spec and the
+/// skeleton on success.
+std::optional<std::string> checkSpec(const Json& header, ModelSpec& spec,
+                                     SynthesisSkeleton& skeleton) {
   if (header.value("format", "") != "twh-finger-model")
     return "not a TWH finger model (format field)";
   const auto arch = parseArchitecture(header.value("architecture", ""));
   if (!arch) return "unknown architecture '" + header.value("architecture", "") + "'";
   const auto preset = parsePreset(header.value("preset", ""));
   if (!preset) return "unknown preset '" + header.value("preset", "") + "'";
-  spec = makeModelSpec(*arch, *preset);
+  if (auto problem = readSkeleton(header, skeleton)) return problem;
+  const SynthesisLayout& from = skeleton.layout;
+  spec = makeModelSpec(*arch, *preset, from.inputDim(), from.outputDim());
   if (header.value("sizes", Json()) != sizesJson(spec.sizes))
     return "sizes do not match the " + std::string(presetName(*preset)) + " preset of " +
            architectureName(*arch);
@@ -94,20 +176,23 @@ std::optional<std::string> checkSpec(const Json& header, ModelSpec& spec) {
   if (*pipeline != kPipelineVersion)
     return "made by pipeline version " + std::to_string(*pipeline) + ", this build has " +
            std::to_string(kPipelineVersion);
-  static const Json inputs = inputNames(), outputs = outputNames(), fingers = fingerJointNames();
-  if (layout.value("inputs", Json()) != inputs) return "input layout differs from this build's";
-  if (layout.value("outputs", Json()) != outputs) return "output layout differs from this build's";
-  if (layout.value("finger_joints", Json()) != fingers)
-    return "finger joints differ from this build's";
+  if (layout.value("inputs", Json()) != Json(from.inputNames()))
+    return "input layout differs from the skeleton's";
+  if (layout.value("outputs", Json()) != Json(from.outputNames()))
+    return "output layout differs from the skeleton's";
+  if (layout.value("finger_joints", Json()) != Json(from.fingerNames))
+    return "finger joints differ from the skeleton's";
   return std::nullopt;
 }
 
 std::optional<std::string> readNormalisation(const Json& header, ModelFileContents& out) {
   const Json& norm = header.value("normalisation", Json::object());
-  for (auto [key, size, target] : {std::tuple{"input_mean", kInputDim, &out.inputs.mean},
-                                   std::tuple{"input_std", kInputDim, &out.inputs.std},
-                                   std::tuple{"output_mean", kOutputDim, &out.outputs.mean},
-                                   std::tuple{"output_std", kOutputDim, &out.outputs.std}})
+  const std::size_t inputDim = out.skeleton.layout.inputDim();
+  const std::size_t outputDim = out.skeleton.layout.outputDim();
+  for (auto [key, size, target] : {std::tuple{"input_mean", inputDim, &out.inputs.mean},
+                                   std::tuple{"input_std", inputDim, &out.inputs.std},
+                                   std::tuple{"output_mean", outputDim, &out.outputs.mean},
+                                   std::tuple{"output_std", outputDim, &out.outputs.std}})
     if (auto problem = readFloats(norm, key, size, *target)) return "normalisation " + *problem;
   for (const auto* stds : {&out.inputs.std, &out.outputs.std})
     for (float s : *stds)
@@ -115,9 +200,11 @@ std::optional<std::string> readNormalisation(const Json& header, ModelFileConten
   return std::nullopt;
 }
 
-std::optional<std::string> readAxes(const Json& header, DistalAxes& axes) {
+std::optional<std::string> readAxes(const Json& header, const SynthesisLayout& from,
+                                    DistalAxes& axes) {
   const Json& distal = header.value("layout", Json::object()).value("distal_axes", Json::array());
-  const auto names = distalJointNames();
+  const auto names = from.distalNames();
+  axes.assign(names.size(), glm::dvec3(0.0));
   if (!distal.is_array() || distal.size() != axes.size())
     return "layout: expected " + std::to_string(axes.size()) + " distal axes";
   for (std::size_t i = 0; i < axes.size(); ++i) {
@@ -190,9 +277,9 @@ Result<ModelFileContents> decodeUnguarded(std::string bytes, const std::string& 
                  "model file version " + std::to_string(version) +
                      " is newer than this build reads (" + std::to_string(kModelFileVersion) +
                      "); update TWH Studio"};
-  if (version != kModelFileVersion)
+  if (version == 0)
     return Error{file, 0,
-                 "model file version " + std::to_string(version) + " is not supported (expected " +
+                 "model file version 0 is not supported (expected 1 to " +
                      std::to_string(kModelFileVersion) + ")"};
   if (headerLength > bytes.size() - kPreamble)
     return Error{file, 0, "truncated model file (header)"};
@@ -203,9 +290,10 @@ Result<ModelFileContents> decodeUnguarded(std::string bytes, const std::string& 
     return Error{file, 0, "model header is not valid JSON"};
 
   ModelFileContents out;
-  if (auto problem = checkSpec(header, out.spec)) return Error{file, 0, *problem};
+  if (auto problem = checkSpec(header, out.spec, out.skeleton)) return Error{file, 0, *problem};
   if (auto problem = readNormalisation(header, out)) return Error{file, 0, *problem};
-  if (auto problem = readAxes(header, out.axes)) return Error{file, 0, *problem};
+  if (auto problem = readAxes(header, out.skeleton.layout, out.axes))
+    return Error{file, 0, *problem};
   const Json& training = header.value("training", Json::object());
   if (!training.is_object()) return Error{file, 0, "training: expected an object"};
   out.trainingJson = training.dump();
@@ -239,8 +327,11 @@ Result<ModelFileContents> decodeUnguarded(std::string bytes, const std::string& 
 std::string encodeModelFile(const ModelFileContents& contents) {
   const ModelSpec& spec = contents.spec;
   Json header;
+  // A model of the TWH skeleton stays a version 1 file, which older builds read too.
+  const bool twh = sameSkeleton(contents.skeleton, twhSynthesisSkeleton());
+  const std::uint32_t version = twh ? 1 : kModelFileVersion;
   header["format"] = "twh-finger-model";
-  header["version"] = kModelFileVersion;
+  header["version"] = version;
   header["architecture"] = architectureName(spec.architecture);
   header["preset"] = presetName(spec.preset);
   header["sizes"] = sizesJson(spec.sizes);
@@ -248,7 +339,8 @@ std::string encodeModelFile(const ModelFileContents& contents) {
   for (const ModelTensor& t : contents.tensors)
     parameters += t.count;
   header["parameters"] = parameters;
-  header["layout"] = layoutJson(contents.axes);
+  header["layout"] = layoutJson(contents.skeleton.layout, contents.axes);
+  if (!twh) header["skeleton"] = skeletonJson(contents.skeleton);
   header["normalisation"] = {{"input_mean", contents.inputs.mean},
                              {"input_std", contents.inputs.std},
                              {"output_mean", contents.outputs.mean},
@@ -264,7 +356,6 @@ std::string encodeModelFile(const ModelFileContents& contents) {
   header["data_fnv1a"] = checksumHex(fnv1a(contents.data.data(), contents.data.size()));
   const std::string text = header.dump();
   std::string bytes(kMagic, 8);
-  const std::uint32_t version = kModelFileVersion;
   const std::uint64_t length = text.size();
   bytes.append(reinterpret_cast<const char*>(&version), 4);
   bytes.append(reinterpret_cast<const char*>(&length), 8);

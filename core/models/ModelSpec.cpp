@@ -1,15 +1,14 @@
 #include "core/models/ModelSpec.h"
 
-#include "core/synthesis/SynthesisLayout.h"
-
 namespace twh {
 
-ModelSpec makeModelSpec(Architecture architecture, Preset preset) {
+ModelSpec makeModelSpec(Architecture architecture, Preset preset, std::size_t inputDim,
+                        std::size_t outputDim) {
   ModelSpec spec;
   spec.architecture = architecture;
   spec.preset = preset;
-  spec.inputDim = int(kInputDim);
-  spec.outputDim = int(kOutputDim);
+  spec.inputDim = int(inputDim);
+  spec.outputDim = int(outputDim);
   const bool paper = preset == Preset::Paper;
   switch (architecture) {
   case Architecture::Tcn:

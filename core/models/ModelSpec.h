@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,8 +35,10 @@ struct ModelSpec {
   int batchSize = 0;
 };
 
-/// The spec of an architecture at a preset, for the pipeline's input and output sizes.
-ModelSpec makeModelSpec(Architecture architecture, Preset preset);
+/// The spec of an architecture at a preset, for a layout's input and output sizes
+/// (SynthesisLayout::inputDim() and outputDim()).
+ModelSpec makeModelSpec(Architecture architecture, Preset preset, std::size_t inputDim,
+                        std::size_t outputDim);
 
 /// "tcn", "lstm", "vrnn" and "paper", "small", and back (nullopt for other names).
 const char* architectureName(Architecture architecture);

@@ -60,28 +60,32 @@ torch::Tensor quatRotate(const torch::Tensor& q, const torch::Tensor& v) {
 /// frame the way decodeFingerRotations and fingertipPositions do, differentiably.
 class FingertipKinematics {
 public:
-  explicit FingertipKinematics(const FingertipLoss& loss) : weight_(loss.weight) {
-    const auto values = std::int64_t(kFingerValueDim);
+  explicit FingertipKinematics(const FingertipLoss& loss)
+      : weight_(loss.weight), layout_(loss.layout) {
+    const auto values = std::ptrdiff_t(layout_.fingerValueDim());
     mean_ = torch::tensor(
         std::vector<float>(loss.outputs.mean.begin(), loss.outputs.mean.begin() + values));
     std_ = torch::tensor(
         std::vector<float>(loss.outputs.std.begin(), loss.outputs.std.begin() + values));
-    axes_ = vectors(std::span(loss.axes));
-    joints_ = vectors(std::span(loss.chains.joints));
-    tips_ = vectors(std::span(loss.chains.tips));
+    axes_ = vectors(loss.axes);
+    joints_ = vectors(loss.chains.joints);
+    tips_ = vectors(loss.chains.tips);
   }
 
   double weight() const { return weight_; }
 
-  /// Normalised outputs (..., >= kFingerValueDim) -> fingertips (..., kFingertipCount, 3).
+  /// Normalised outputs (..., >= fingerValueDim) -> fingertips (..., fingertipCount, 3).
   torch::Tensor fingertips(const torch::Tensor& normalised) const {
     const torch::Tensor values =
-        normalised.slice(-1, 0, std::int64_t(kFingerValueDim)) * std_ + mean_;
-    std::vector<torch::Tensor> tips;
-    for (std::int64_t hand = 0; hand < 2; ++hand) {
-      const std::int64_t base = hand * std::int64_t(kHandValueDim);
-      const auto proximalCount = std::int64_t(kProximalFingers.size());
-      const auto distalCount = std::int64_t(kDistalFingers.size());
+        normalised.slice(-1, 0, std::int64_t(layout_.fingerValueDim())) * std_ + mean_;
+    std::vector<torch::Tensor> rotation(layout_.fingerJointCount());
+    std::int64_t axis = 0;
+    for (std::size_t hand = 0; hand < 2; ++hand) {
+      const auto base = std::int64_t(layout_.handOffset(hand));
+      const std::vector<std::size_t>& proximalJoints = layout_.proximal[hand];
+      const std::vector<std::size_t>& distalJoints = layout_.distal[hand];
+      const auto proximalCount = std::int64_t(proximalJoints.size());
+      const auto distalCount = std::int64_t(distalJoints.size());
       std::vector<std::int64_t> shape(values.sizes().begin(), values.sizes().end() - 1);
       shape.insert(shape.end(), {proximalCount, 4});
       torch::Tensor proximal = values.slice(-1, base, base + 4 * proximalCount).reshape(shape);
@@ -89,28 +93,26 @@ public:
       const torch::Tensor half =
           0.5 * values.slice(-1, base + 4 * proximalCount, base + 4 * proximalCount + distalCount)
                     .unsqueeze(-1);
-      const torch::Tensor distal =
-          torch::cat({torch::cos(half), torch::sin(half) * axes_.slice(0, hand * distalCount,
-                                                                       (hand + 1) * distalCount)},
-                     -1);
-      std::array<torch::Tensor, 16> rotation;
-      for (std::size_t k = 0; k < kProximalFingers.size(); ++k)
-        rotation[std::size_t(kProximalFingers[k])] = proximal.select(-2, std::int64_t(k));
-      for (std::size_t k = 0; k < kDistalFingers.size(); ++k)
-        rotation[std::size_t(kDistalFingers[k])] = distal.select(-2, std::int64_t(k));
-      for (std::size_t c = 0; c < kChainFirst.size(); ++c) {
-        torch::Tensor orientation, position;
-        for (int k = kChainFirst[c]; k <= kChainLast[c]; ++k) {
-          const torch::Tensor offset = joints_[hand * 16 + k];
-          position = orientation.defined()
-                         ? position + quatRotate(orientation, offset)
-                         : offset.expand_as(rotation[std::size_t(k)].slice(-1, 1, 4));
-          orientation = orientation.defined() ? quatMultiply(orientation, rotation[std::size_t(k)])
-                                              : rotation[std::size_t(k)];
-        }
-        const std::int64_t tip = hand * std::int64_t(kChainFirst.size()) + std::int64_t(c);
-        tips.push_back(position + quatRotate(orientation, tips_[tip]));
+      const torch::Tensor distal = torch::cat(
+          {torch::cos(half), torch::sin(half) * axes_.slice(0, axis, axis + distalCount)}, -1);
+      axis += distalCount;
+      for (std::size_t k = 0; k < proximalJoints.size(); ++k)
+        rotation[proximalJoints[k]] = proximal.select(-2, std::int64_t(k));
+      for (std::size_t k = 0; k < distalJoints.size(); ++k)
+        rotation[distalJoints[k]] = distal.select(-2, std::int64_t(k));
+    }
+    std::vector<torch::Tensor> tips;
+    for (std::size_t c = 0; c < layout_.chains.size(); ++c) {
+      const FingerChainRange& chain = layout_.chains[c];
+      torch::Tensor orientation, position;
+      for (std::size_t k = chain.first; k < chain.first + chain.count; ++k) {
+        const torch::Tensor offset = joints_[std::int64_t(k)];
+        position = orientation.defined() ? position + quatRotate(orientation, offset)
+                                         : offset.expand_as(rotation[k].slice(-1, 1, 4));
+        orientation =
+            orientation.defined() ? quatMultiply(orientation, rotation[k]) : rotation[k];
       }
+      tips.push_back(position + quatRotate(orientation, tips_[std::int64_t(c)]));
     }
     return torch::stack(tips, -2);
   }
@@ -121,14 +123,15 @@ public:
   }
 
 private:
-  template <std::size_t N> static torch::Tensor vectors(std::span<const glm::dvec3, N> values) {
+  static torch::Tensor vectors(const std::vector<glm::dvec3>& values) {
     std::vector<float> flat;
     for (const glm::dvec3& v : values)
       flat.insert(flat.end(), {float(v.x), float(v.y), float(v.z)});
-    return torch::tensor(flat).reshape({std::int64_t(N), 3});
+    return torch::tensor(flat).reshape({std::int64_t(values.size()), 3});
   }
 
   double weight_;
+  SynthesisLayout layout_;
   torch::Tensor mean_, std_, axes_, joints_, tips_;
 };
 
@@ -143,9 +146,10 @@ public:
 
   std::optional<std::string> useFingertipLoss(const FingertipLoss& loss) override {
     if (!(loss.weight > 0.0)) return "the fingertip-loss weight must be positive";
-    if (loss.outputs.dim() != kOutputDim)
-      return "the fingertip loss needs the " + std::to_string(kOutputDim) +
-             "-value output normalisation";
+    if (loss.outputs.dim() != std::size_t(spec().outputDim) ||
+        loss.layout.outputDim() != std::size_t(spec().outputDim))
+      return "the fingertip loss needs the " + std::to_string(spec().outputDim) +
+             "-value layout and output normalisation";
     fingertips_.emplace(loss);
     return std::nullopt;
   }

@@ -42,7 +42,7 @@ class Trainer {
 public:
   Trainer(const std::vector<TrainingTake>& takes, const TrainOptions& options)
       : takes_(takes), options_(options), cache_(options.cacheFolder),
-        spec_(makeModelSpec(options.architecture, options.preset)),
+        spec_(makeModelSpec(options.architecture, options.preset, 0, 0)),
         rank_(options.parallel ? options.parallel->rank() : 0),
         worldSize_(options.parallel ? options.parallel->worldSize() : 1) {}
 
@@ -103,7 +103,7 @@ Result<PreparedTake> Trainer::prepare(std::size_t take) const {
   if (!frames) return frames.error();
   PreparedTake out;
   out.frames = frames->frames;
-  out.targets = encodeOutputs(*frames, result_.axes);
+  out.targets = encodeOutputs(*frames, result_.skeleton.layout, result_.axes);
   result_.outputs.normalise(out.targets);
   out.inputs = std::move(frames->inputs);
   result_.inputs.normalise(out.inputs);
@@ -142,19 +142,20 @@ TrainBatch Trainer::makeBatch(const std::vector<std::optional<PreparedTake>>& pr
   batch.steps = std::size_t(spec_.trainSteps);
   batch.history = history_;
   const std::size_t length = batch.history + batch.steps;
-  batch.inputs.assign(batch.batch * length * kInputDim, 0.0f);
-  batch.targets.resize(batch.batch * batch.steps * kOutputDim);
+  const auto inputDim = std::size_t(spec_.inputDim), outputDim = std::size_t(spec_.outputDim);
+  batch.inputs.assign(batch.batch * length * inputDim, 0.0f);
+  batch.targets.resize(batch.batch * batch.steps * outputDim);
   for (std::size_t b = 0; b < windows.size(); ++b) {
     const PreparedTake& take = *prepared[windows[b].take];
     for (std::size_t i = 0; i < length; ++i) {
       const std::ptrdiff_t frame =
           std::ptrdiff_t(windows[b].start + i) - std::ptrdiff_t(batch.history);
       if (frame < 0) continue; // zero (mean) frames before the take, as at inference
-      std::copy_n(take.inputs.data() + std::size_t(frame) * kInputDim, kInputDim,
-                  batch.inputs.data() + (b * length + i) * kInputDim);
+      std::copy_n(take.inputs.data() + std::size_t(frame) * inputDim, inputDim,
+                  batch.inputs.data() + (b * length + i) * inputDim);
     }
-    std::copy_n(take.targets.data() + windows[b].start * kOutputDim, batch.steps * kOutputDim,
-                batch.targets.data() + b * batch.steps * kOutputDim);
+    std::copy_n(take.targets.data() + windows[b].start * outputDim, batch.steps * outputDim,
+                batch.targets.data() + b * batch.steps * outputDim);
   }
   return batch;
 }
@@ -187,9 +188,15 @@ Result<Done> Trainer::splitAndNormalise() {
   // Pass 0: fill the cache, keep the takes that carry fingers.
   std::vector<std::size_t> usable;
   frameCount_.assign(takes_.size(), 0);
+  std::optional<std::uint64_t> layout;
   for (std::size_t t = 0; t < takes_.size(); ++t) {
     auto take = load(t);
     if (!take) return take.error();
+    if (!layout) layout = take->layoutFingerprint;
+    if (take->layoutFingerprint != *layout)
+      return Error{takes_[t].bvh.string(), 0,
+                   "its skeleton's joints differ from those of " + takes_.front().bvh.string() +
+                       ": a model is trained on takes of one skeleton"};
     if (!take->hasFingers) {
       note("skipping " + takes_[t].bvh.filename().string() + ": no finger capture");
       continue;
@@ -216,21 +223,26 @@ Result<Done> Trainer::splitAndNormalise() {
   }
   for (std::size_t t : train_)
     trainFrames_ += frameCount_[t];
+  auto skeleton = readSynthesisSkeleton(takes_[train_.front()].bvh);
+  if (!skeleton) return skeleton.error();
+  result_.skeleton = std::move(*skeleton);
+  const SynthesisLayout& from = result_.skeleton.layout;
+  spec_ = makeModelSpec(options_.architecture, options_.preset, from.inputDim(), from.outputDim());
 
   // Passes 1 and 2: distal axes, then normalisations, over the training takes.
-  DistalAxisEstimator estimator;
+  DistalAxisEstimator estimator(from);
   for (std::size_t t : train_) {
     auto take = load(t);
     if (!take) return take.error();
     estimator.add(*take);
   }
   result_.axes = estimator.axes();
-  NormalisationBuilder inputStats(kInputDim), outputStats(kOutputDim);
+  NormalisationBuilder inputStats(from.inputDim()), outputStats(from.outputDim());
   for (std::size_t t : train_) {
     auto take = load(t);
     if (!take) return take.error();
     inputStats.add(take->inputs);
-    outputStats.add(encodeOutputs(*take, result_.axes));
+    outputStats.add(encodeOutputs(*take, from, result_.axes));
   }
   result_.inputs = inputStats.build();
   result_.outputs = outputStats.build();
@@ -259,7 +271,8 @@ Json Trainer::dataJson() const {
        {&result_.inputs.mean, &result_.inputs.std, &result_.outputs.mean, &result_.outputs.std})
     hash =
         fnv1a(reinterpret_cast<const char*>(values->data()), values->size() * sizeof(float), hash);
-  hash = fnv1a(reinterpret_cast<const char*>(result_.axes.data()), sizeof(result_.axes), hash);
+  hash = fnv1a(reinterpret_cast<const char*>(result_.axes.data()),
+               result_.axes.size() * sizeof(glm::dvec3), hash);
   return {{"train", list(train_)},
           {"validation", list(validation_)},
           {"normalisation_fnv1a", checksumHex(hash)}};

@@ -9,8 +9,9 @@ add_library(twh_synthesis STATIC
   FingerMetrics.cpp
   FingerWriter.cpp
   Normalisation.cpp
+  Retargeting.cpp
   SynthesisLayout.cpp
   TakeFrames.cpp
 )
 target_include_directories(twh_synthesis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(twh_synthesis PUBLIC twh_motion twh_features twh_audio PRIVATE twh_io)
+target_link_libraries(twh_synthesis PUBLIC twh_motion twh_features twh_audio PRIVATE twh_io twh_takes)

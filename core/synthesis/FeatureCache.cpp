@@ -53,7 +53,12 @@ Result<Keys> takeKeys(const std::filesystem::path& bvh,
   paths.add(wav ? std::filesystem::absolute(*wav).lexically_normal().string() : std::string());
   Hash content = paths;
   content.addValue(kPipelineVersion);
+  content.addValue(kCacheFileVersion);
   if (auto r = hashFile(content, bvh); !r) return r.error();
+  // The roles file loadJointRoles reads beside the take changes the layout.
+  const std::filesystem::path roles = bvh.string() + ".roles.json";
+  if (std::filesystem::exists(roles))
+    if (auto r = hashFile(content, roles); !r) return r.error();
   if (wav)
     if (auto r = hashFile(content, *wav); !r) return r.error();
   return Keys{paths.value, content.value};
@@ -67,12 +72,13 @@ template <class T> void put(std::string& out, const T& v) {
 
 std::string encodeTakeFrames(const TakeFrames& frames, std::uint64_t key) {
   std::string out(kMagic, 4);
-  put(out, kPipelineVersion);
+  put(out, kCacheFileVersion);
   put(out, key);
   put(out, std::uint64_t(frames.frames));
-  put(out, std::uint32_t(kInputDim));
-  put(out, std::uint32_t(kFingerJointCount));
+  put(out, std::uint32_t(frames.inputDim));
+  put(out, std::uint32_t(frames.fingerJoints));
   put(out, std::uint32_t(frames.hasFingers));
+  put(out, frames.layoutFingerprint);
   out.append(reinterpret_cast<const char*>(frames.inputs.data()),
              frames.inputs.size() * sizeof(float));
   out.append(reinterpret_cast<const char*>(frames.fingerQuats.data()),
@@ -82,11 +88,11 @@ std::string encodeTakeFrames(const TakeFrames& frames, std::uint64_t key) {
 
 Result<TakeFrames> decodeTakeFrames(const std::string& bytes, std::uint64_t key,
                                     const std::string& file) {
-  constexpr std::size_t kHeader = 4 + 4 + 8 + 8 + 4 + 4 + 4;
+  constexpr std::size_t kHeader = 4 + 4 + 8 + 8 + 4 + 4 + 4 + 8;
   if (bytes.size() < kHeader || std::memcmp(bytes.data(), kMagic, 4) != 0)
     return Error{file, 0, "not a feature cache file"};
   std::uint32_t version, inputDim, fingerJoints, hasFingers;
-  std::uint64_t storedKey, frames;
+  std::uint64_t storedKey, frames, fingerprint;
   const char* p = bytes.data() + 4;
   std::memcpy(&version, p, 4), p += 4;
   std::memcpy(&storedKey, p, 8), p += 8;
@@ -94,19 +100,23 @@ Result<TakeFrames> decodeTakeFrames(const std::string& bytes, std::uint64_t key,
   std::memcpy(&inputDim, p, 4), p += 4;
   std::memcpy(&fingerJoints, p, 4), p += 4;
   std::memcpy(&hasFingers, p, 4), p += 4;
-  if (version != kPipelineVersion)
+  std::memcpy(&fingerprint, p, 8), p += 8;
+  if (version != kCacheFileVersion)
     return Error{file, 0, "feature cache from another pipeline version"};
   if (storedKey != key) return Error{file, 0, "feature cache key does not match the take"};
-  if (inputDim != kInputDim || fingerJoints != kFingerJointCount)
-    return Error{file, 0, "feature cache layout differs"};
-  const std::size_t floats = frames * (kInputDim + kFingerJointCount * 4);
+  if (inputDim > 1u << 16 || fingerJoints > 1u << 16)
+    return Error{file, 0, "feature cache layout is out of range"};
+  const std::size_t floats = frames * (inputDim + fingerJoints * 4);
   if (frames > (1ull << 32) || bytes.size() != kHeader + floats * sizeof(float))
     return Error{file, 0, "feature cache file is truncated or oversized"};
   TakeFrames out;
   out.frames = frames;
   out.hasFingers = hasFingers != 0;
-  out.inputs.resize(frames * kInputDim);
-  out.fingerQuats.resize(frames * kFingerJointCount * 4);
+  out.inputDim = inputDim;
+  out.fingerJoints = fingerJoints;
+  out.layoutFingerprint = fingerprint;
+  out.inputs.resize(frames * inputDim);
+  out.fingerQuats.resize(frames * fingerJoints * 4);
   std::memcpy(out.inputs.data(), p, out.inputs.size() * sizeof(float));
   std::memcpy(out.fingerQuats.data(), p + out.inputs.size() * sizeof(float),
               out.fingerQuats.size() * sizeof(float));

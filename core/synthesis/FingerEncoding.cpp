@@ -28,24 +28,29 @@ double twistAngle(glm::dquat q, const glm::dvec3& a) {
 
 } // namespace
 
+DistalAxisEstimator::DistalAxisEstimator(const SynthesisLayout& layout)
+    : fingerJoints_(layout.fingerJointCount()) {
+  for (const auto& hand : layout.distal)
+    joints_.insert(joints_.end(), hand.begin(), hand.end());
+  scatter_.assign(joints_.size(), {});
+  sum_.assign(joints_.size(), glm::dvec3(0.0));
+}
+
 void DistalAxisEstimator::add(const TakeFrames& take) {
   for (std::size_t f = 0; f < take.frames; ++f) {
-    const float* row = take.fingerQuats.data() + f * kFingerJointCount * 4;
-    for (std::size_t hand = 0; hand < 2; ++hand)
-      for (std::size_t k = 0; k < kDistalFingers.size(); ++k) {
-        const std::size_t slot = hand * kDistalFingers.size() + k;
-        const glm::dvec3 v =
-            rotationVector(quatAt(row + 4 * (hand * 16 + std::size_t(kDistalFingers[k]))));
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c)
-            scatter_[slot][std::size_t(3 * r + c)] += v[r] * v[c];
-        sum_[slot] += v;
-      }
+    const float* row = take.fingerQuats.data() + f * fingerJoints_ * 4;
+    for (std::size_t slot = 0; slot < joints_.size(); ++slot) {
+      const glm::dvec3 v = rotationVector(quatAt(row + 4 * joints_[slot]));
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          scatter_[slot][std::size_t(3 * r + c)] += v[r] * v[c];
+      sum_[slot] += v;
+    }
   }
 }
 
 DistalAxes DistalAxisEstimator::axes() const {
-  DistalAxes out{};
+  DistalAxes out(joints_.size());
   for (std::size_t slot = 0; slot < out.size(); ++slot) {
     const auto& m = scatter_[slot];
     // Power iteration from the column with the largest norm.
@@ -72,46 +77,52 @@ DistalAxes DistalAxisEstimator::axes() const {
   return out;
 }
 
-std::vector<float> encodeOutputs(const TakeFrames& take, const DistalAxes& axes) {
-  std::vector<float> out(take.frames * kOutputDim, 0.0f);
+std::vector<float> encodeOutputs(const TakeFrames& take, const SynthesisLayout& layout,
+                                 const DistalAxes& axes) {
+  const std::size_t outputDim = layout.outputDim(), values = layout.fingerValueDim();
+  const std::size_t fingerJoints = layout.fingerJointCount();
+  std::vector<float> out(take.frames * outputDim, 0.0f);
   for (std::size_t f = 0; f < take.frames; ++f) {
-    const float* q = take.fingerQuats.data() + f * kFingerJointCount * 4;
-    float* row = out.data() + f * kOutputDim;
+    const float* q = take.fingerQuats.data() + f * fingerJoints * 4;
+    float* row = out.data() + f * outputDim;
+    std::size_t axis = 0;
     for (std::size_t hand = 0; hand < 2; ++hand) {
-      float* dst = row + hand * kHandValueDim;
-      for (std::size_t k = 0; k < kProximalFingers.size(); ++k)
+      float* dst = row + layout.handOffset(hand);
+      const std::vector<std::size_t>& proximal = layout.proximal[hand];
+      for (std::size_t k = 0; k < proximal.size(); ++k)
         for (std::size_t c = 0; c < 4; ++c)
-          dst[4 * k + c] = q[4 * (hand * 16 + std::size_t(kProximalFingers[k])) + c];
-      for (std::size_t k = 0; k < kDistalFingers.size(); ++k) {
-        const glm::dquat joint = quatAt(q + 4 * (hand * 16 + std::size_t(kDistalFingers[k])));
-        dst[4 * kProximalFingers.size() + k] =
-            float(twistAngle(joint, axes[hand * kDistalFingers.size() + k]));
-      }
+          dst[4 * k + c] = q[4 * proximal[k] + c];
+      const std::vector<std::size_t>& distal = layout.distal[hand];
+      for (std::size_t k = 0; k < distal.size(); ++k)
+        dst[4 * proximal.size() + k] = float(twistAngle(quatAt(q + 4 * distal[k]), axes[axis++]));
     }
     if (f > 0)
-      for (std::size_t i = 0; i < kFingerValueDim; ++i)
-        row[kFingerValueDim + i] = row[i] - row[i - kOutputDim];
+      for (std::size_t i = 0; i < values; ++i)
+        row[values + i] = row[i] - row[i - outputDim];
   }
   return out;
 }
 
 std::vector<glm::dquat> decodeFingerRotations(std::span<const float> outputs, std::size_t stride,
-                                              std::size_t frames, const DistalAxes& axes) {
-  std::vector<glm::dquat> out(frames * kFingerJointCount, glm::dquat(1, 0, 0, 0));
+                                              std::size_t frames, const SynthesisLayout& layout,
+                                              const DistalAxes& axes) {
+  const std::size_t fingerJoints = layout.fingerJointCount();
+  std::vector<glm::dquat> out(frames * fingerJoints, glm::dquat(1, 0, 0, 0));
   for (std::size_t f = 0; f < frames; ++f) {
     const float* row = outputs.data() + f * stride;
-    glm::dquat* dst = out.data() + f * kFingerJointCount;
+    glm::dquat* dst = out.data() + f * fingerJoints;
+    std::size_t axis = 0;
     for (std::size_t hand = 0; hand < 2; ++hand) {
-      const float* src = row + hand * kHandValueDim;
-      for (std::size_t k = 0; k < kProximalFingers.size(); ++k) {
+      const float* src = row + layout.handOffset(hand);
+      const std::vector<std::size_t>& proximal = layout.proximal[hand];
+      for (std::size_t k = 0; k < proximal.size(); ++k) {
         glm::dquat q = quatAt(src + 4 * k);
         const double n = glm::length(q);
-        dst[hand * 16 + std::size_t(kProximalFingers[k])] =
-            n > 1e-8 ? q / n : glm::dquat(1, 0, 0, 0);
+        dst[proximal[k]] = n > 1e-8 ? q / n : glm::dquat(1, 0, 0, 0);
       }
-      for (std::size_t k = 0; k < kDistalFingers.size(); ++k)
-        dst[hand * 16 + std::size_t(kDistalFingers[k])] = glm::angleAxis(
-            double(src[4 * kProximalFingers.size() + k]), axes[hand * kDistalFingers.size() + k]);
+      const std::vector<std::size_t>& distal = layout.distal[hand];
+      for (std::size_t k = 0; k < distal.size(); ++k)
+        dst[distal[k]] = glm::angleAxis(double(src[4 * proximal.size() + k]), axes[axis++]);
     }
   }
   return out;

@@ -3,7 +3,6 @@
 #include "core/motion/ForwardKinematics.h"
 #include "core/motion/Rotation.h"
 #include "core/synthesis/FingerChains.h"
-#include "core/synthesis/SynthesisLayout.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,22 +13,22 @@ namespace twh {
 
 namespace {
 
-/// Sum over frames and finger joints of the angle between the two takes' local rotations.
-Result<double> angleSumDegrees(const Motion& synthesized, const Motion& captured) {
+/// Sum over frames and `fingers` of the angle between the two takes' local rotations.
+Result<double> angleSumDegrees(const Motion& synthesized, const Motion& captured,
+                               std::span<const int> fingers) {
   if (synthesized.frameCount != captured.frameCount || captured.frameCount == 0)
     return Error{"", 0,
                  "finger error: the takes have " + std::to_string(synthesized.frameCount) +
                      " and " + std::to_string(captured.frameCount) + " frames"};
-  auto a = findSkeletonJoints(synthesized.skeleton, "synthesized");
-  if (!a) return a.error();
-  auto b = findSkeletonJoints(captured.skeleton, "captured");
-  if (!b) return b.error();
+  if (synthesized.skeleton.names != captured.skeleton.names)
+    return Error{"", 0, "finger error: the takes have different skeletons"};
+  if (fingers.empty()) return Error{"", 0, "finger error: the skeleton has no finger joints"};
   double sum = 0.0;
   for (std::size_t f = 0; f < captured.frameCount; ++f)
-    for (std::size_t i = 0; i < kFingerJointCount; ++i) {
+    for (int joint : fingers) {
       // The angle of the relative rotation, from atan2 (exactly 0 for equal rotations).
-      const glm::dquat r = glm::conjugate(jointRotation(synthesized, f, a->fingers[i])) *
-                           jointRotation(captured, f, b->fingers[i]);
+      const glm::dquat r = glm::conjugate(jointRotation(synthesized, f, joint)) *
+                           jointRotation(captured, f, joint);
       sum += glm::degrees(2.0 * std::atan2(glm::length(glm::dvec3(r.x, r.y, r.z)), std::abs(r.w)));
     }
   return sum;
@@ -38,10 +37,11 @@ Result<double> angleSumDegrees(const Motion& synthesized, const Motion& captured
 /// Sum over fingertips and frames t + 3 < frames of |p[t+3] - 3p[t+2] + 3p[t+1] - p[t]|
 /// (cm; the caller scales by fps^3).
 double thirdDifferenceSum(std::span<const glm::dvec3> tips, std::size_t frames) {
+  const std::size_t count = tips.size() / frames;
   double sum = 0.0;
   for (std::size_t f = 0; f + 3 < frames; ++f)
-    for (std::size_t k = 0; k < kFingertipCount; ++k) {
-      const auto at = [&](std::size_t d) { return tips[(f + d) * kFingertipCount + k]; };
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto at = [&](std::size_t d) { return tips[(f + d) * count + k]; };
       sum += glm::length(at(3) - 3.0 * at(2) + 3.0 * at(1) - at(0));
     }
   return sum;
@@ -49,10 +49,10 @@ double thirdDifferenceSum(std::span<const glm::dvec3> tips, std::size_t frames) 
 
 void addSpeeds(std::span<const glm::dvec3> tips, std::size_t frames, double fps,
                SpeedHistogram& histogram) {
+  const std::size_t count = tips.size() / frames;
   for (std::size_t f = 0; f + 1 < frames; ++f)
-    for (std::size_t k = 0; k < kFingertipCount; ++k) {
-      const double speed =
-          glm::length(tips[(f + 1) * kFingertipCount + k] - tips[f * kFingertipCount + k]) * fps;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double speed = glm::length(tips[(f + 1) * count + k] - tips[f * count + k]) * fps;
       histogram[std::min(kSpeedBins - 1, std::size_t(speed / kSpeedBinWidth))] += 1.0;
     }
 }
@@ -60,9 +60,10 @@ void addSpeeds(std::span<const glm::dvec3> tips, std::size_t frames, double fps,
 } // namespace
 
 Result<double> fingerAngleErrorDegrees(const Motion& synthesized, const Motion& captured) {
-  auto sum = angleSumDegrees(synthesized, captured);
+  const std::vector<int> fingers = inferJointRoles(captured.skeleton).fingerJoints();
+  auto sum = angleSumDegrees(synthesized, captured, fingers);
   if (!sum) return sum.error();
-  return *sum / double(captured.frameCount * kFingerJointCount);
+  return *sum / double(captured.frameCount * fingers.size());
 }
 
 double hellingerDistance(const SpeedHistogram& a, const SpeedHistogram& b) {
@@ -80,23 +81,23 @@ double hellingerDistance(const SpeedHistogram& a, const SpeedHistogram& b) {
 }
 
 Result<Done> FingerScoreAccumulator::add(const Motion& synthesized, const Motion& captured,
-                                         const std::string& file) {
-  auto angles = angleSumDegrees(synthesized, captured);
+                                         const SynthesisLayout& layout, const std::string& file) {
+  auto angles = angleSumDegrees(synthesized, captured, layout.fingers);
   if (!angles) return Error{file, 0, angles.error().message};
-  auto tips = fingertipTrack(synthesized, file);
+  auto tips = fingertipTrack(synthesized, layout, file);
   if (!tips) return tips.error();
-  auto capturedTips = fingertipTrack(captured, file);
+  auto capturedTips = fingertipTrack(captured, layout, file);
   if (!capturedTips) return capturedTips.error();
   const std::size_t frames = captured.frameCount;
   const double fps = captured.fps();
-  angleSum_ += *angles / double(kFingerJointCount);
+  angleSum_ += *angles / double(layout.fingerJointCount());
   for (std::size_t i = 0; i < tips->size(); ++i)
-    tipSum_ += glm::length((*tips)[i] - (*capturedTips)[i]) / double(kFingertipCount);
+    tipSum_ += glm::length((*tips)[i] - (*capturedTips)[i]) / double(layout.fingertipCount());
   frames_ += frames;
   const double jerkScale = fps * fps * fps / 100.0; // cm per frame^3 -> m/s^3
   jerkSum_ += thirdDifferenceSum(*tips, frames) * jerkScale;
   capturedJerkSum_ += thirdDifferenceSum(*capturedTips, frames) * jerkScale;
-  jerkCount_ += frames > 3 ? (frames - 3) * kFingertipCount : 0;
+  jerkCount_ += frames > 3 ? (frames - 3) * layout.fingertipCount() : 0;
   addSpeeds(*tips, frames, fps, synthesizedSpeeds_);
   addSpeeds(*capturedTips, frames, fps, capturedSpeeds_);
   return Done{};

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/motion/Motion.h"
+#include "core/synthesis/SynthesisLayout.h"
 
 #include <array>
 #include <cstddef>
@@ -11,8 +12,8 @@ namespace twh {
 
 /// Mean joint-angle error in degrees between the fingers of two versions of one take: the
 /// angle of the relative rotation between their local rotations, averaged over every frame
-/// and the 32 finger joints. Refuses takes whose frame counts differ or whose skeletons lack
-/// the finger joints.
+/// and the finger joints (by their inferred roles). Refuses takes whose frame counts or
+/// skeletons differ and skeletons without finger joints.
 Result<double> fingerAngleErrorDegrees(const Motion& synthesized, const Motion& captured);
 
 /// Fingertip speed histograms (cm/s, fingertips in the wrist frame, at the take's rate):
@@ -27,7 +28,7 @@ double hellingerDistance(const SpeedHistogram& a, const SpeedHistogram& b);
 
 /// The figures of `twh eval` for one method against the capture, over all its takes.
 struct FingerScores {
-  double angleErrorDegrees = 0.0; ///< geodesic angle, mean over frames and the 32 joints
+  double angleErrorDegrees = 0.0; ///< geodesic angle, mean over frames and finger joints
   double tipErrorCm = 0.0;        ///< fingertip distance in the wrist frame, mean over frames, tips
   double jerk = 0.0;              ///< mean |third difference| * fps^3 of fingertips, m/s^3
   double capturedJerk = 0.0;      ///< the same of the captured fingers
@@ -40,9 +41,11 @@ struct FingerScores {
 /// from each take's own local pose (fingertipTrack); jerk and speed use its frame rate.
 class FingerScoreAccumulator {
 public:
-  /// Adds one take: the synthesized and captured versions. Refuses what
-  /// fingerAngleErrorDegrees and fingertipTrack refuse (`file` names the take).
-  Result<Done> add(const Motion& synthesized, const Motion& captured, const std::string& file);
+  /// Adds one take: the synthesized and captured versions, `layout` built from its
+  /// skeleton. Refuses what fingerAngleErrorDegrees and fingertipTrack refuse (`file` names
+  /// the take).
+  Result<Done> add(const Motion& synthesized, const Motion& captured,
+                   const SynthesisLayout& layout, const std::string& file);
   /// The figures over every take added so far (all zero before the first).
   FingerScores scores() const;
 

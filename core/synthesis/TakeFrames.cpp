@@ -26,42 +26,40 @@ glm::dquat continuous(const glm::dquat& q, const glm::dquat* previous) {
 
 } // namespace
 
-Result<TakeFrames> extractTakeFrames(const Motion& motion, const FeatureTrack* audio10,
-                                     const std::string& file) {
-  auto found = findSkeletonJoints(motion.skeleton, file);
-  if (!found) return found.error();
-  const SkeletonJoints& joints = *found;
-  const Motion slow = resampleMotion(motion, kModelFps);
+TakeFrames framesFromPoses(const SynthesisLayout& layout, std::span<const std::int32_t> parents,
+                           std::size_t frames, const PoseAtFrame& pose,
+                           const FeatureTrack* audio10) {
+  const std::size_t upperCount = layout.upperBodyCount(), fingerCount = layout.fingerJointCount();
+  const std::size_t inputDim = layout.inputDim();
   TakeFrames out;
-  out.frames = slow.frameCount;
-  out.hasFingers = detectFingers(motion).hasFingers();
-  out.inputs.assign(out.frames * kInputDim, 0.0f);
-  out.fingerQuats.assign(out.frames * kFingerJointCount * 4, 0.0f);
+  out.frames = frames;
+  out.inputDim = inputDim;
+  out.fingerJoints = fingerCount;
+  out.layoutFingerprint = layout.fingerprint();
+  out.inputs.assign(frames * inputDim, 0.0f);
+  out.fingerQuats.assign(frames * fingerCount * 4, 0.0f);
 
-  const std::size_t jointCount = motion.skeleton.jointCount();
-  std::vector<Transform> locals(jointCount), worlds(jointCount);
-  std::array<glm::dquat, kUpperBodyCount> body{};
-  std::array<glm::dquat, kFingerJointCount> fingers{};
+  std::vector<Transform> locals(parents.size()), worlds(parents.size());
+  std::vector<glm::dquat> body(upperCount), fingers(fingerCount);
   std::array<glm::dquat, 2> wrists{};
-  for (std::size_t f = 0; f < out.frames; ++f) {
-    sampleLocalPose(slow, f, locals);
-    ForwardKinematics{motion.skeleton.parents, locals, worlds}.run();
-    float* row = out.inputs.data() + f * kInputDim;
-    for (std::size_t i = 0; i < kUpperBodyCount; ++i) {
+  for (std::size_t f = 0; f < frames; ++f) {
+    pose(f, locals);
+    ForwardKinematics{parents, locals, worlds}.run();
+    float* row = out.inputs.data() + f * inputDim;
+    for (std::size_t i = 0; i < upperCount; ++i) {
       const glm::dquat q =
-          continuous(locals[std::size_t(joints.upperBody[i])].rotation, f ? &body[i] : nullptr);
+          continuous(locals[std::size_t(layout.upperBody[i])].rotation, f ? &body[i] : nullptr);
       putQuat(row + 4 * i, q);
       if (f > 0) {
         const glm::dquat d = q - body[i];
-        putQuat(row + 4 * (kUpperBodyCount + i), d);
+        putQuat(row + 4 * (upperCount + i), d);
       }
       body[i] = q;
     }
-    const Transform headInverse = worlds[std::size_t(joints.head)].inverse();
-    const int wristJoints[2] = {joints.leftWrist, joints.rightWrist};
+    const Transform headInverse = worlds[std::size_t(layout.head)].inverse();
     for (std::size_t side = 0; side < 2; ++side) {
-      const Transform rel = headInverse * worlds[std::size_t(wristJoints[side])];
-      float* dst = row + kUpperBodyCount * 8 + 7 * side;
+      const Transform rel = headInverse * worlds[std::size_t(layout.wrists[side])];
+      float* dst = row + upperCount * 8 + 7 * side;
       dst[0] = float(rel.translation.x);
       dst[1] = float(rel.translation.y);
       dst[2] = float(rel.translation.z);
@@ -69,16 +67,27 @@ Result<TakeFrames> extractTakeFrames(const Motion& motion, const FeatureTrack* a
       putQuat(dst + 3, wrists[side]);
     }
     if (audio10 && f < audio10->size()) {
-      row[kInputDim - 2] = audio10->loudnessSma3[f];
-      row[kInputDim - 1] = audio10->alphaRatioSma3[f];
+      row[inputDim - 2] = audio10->loudnessSma3[f];
+      row[inputDim - 1] = audio10->alphaRatioSma3[f];
     }
-    float* fingerRow = out.fingerQuats.data() + f * kFingerJointCount * 4;
-    for (std::size_t i = 0; i < kFingerJointCount; ++i) {
+    float* fingerRow = out.fingerQuats.data() + f * fingerCount * 4;
+    for (std::size_t i = 0; i < fingerCount; ++i) {
       fingers[i] =
-          continuous(locals[std::size_t(joints.fingers[i])].rotation, f ? &fingers[i] : nullptr);
+          continuous(locals[std::size_t(layout.fingers[i])].rotation, f ? &fingers[i] : nullptr);
       putQuat(fingerRow + 4 * i, fingers[i]);
     }
   }
+  return out;
+}
+
+TakeFrames extractTakeFrames(const Motion& motion, const SynthesisLayout& layout,
+                             const FeatureTrack* audio10) {
+  const Motion slow = resampleMotion(motion, kModelFps);
+  TakeFrames out = framesFromPoses(
+      layout, motion.skeleton.parents, slow.frameCount,
+      [&](std::size_t f, std::span<Transform> locals) { sampleLocalPose(slow, f, locals); },
+      audio10);
+  out.hasFingers = detectFingers(motion, layout.roles).hasFingers();
   return out;
 }
 
@@ -86,13 +95,15 @@ Result<TakeFrames> loadTakeFrames(const std::filesystem::path& bvh,
                                   const std::optional<std::filesystem::path>& wav) {
   auto file = readBvh(bvh);
   if (!file) return file.error();
+  auto layout = loadSynthesisLayout(file->motion.skeleton, bvh.string());
+  if (!layout) return layout.error();
   std::optional<FeatureTrack> audio10;
   if (wav) {
     auto track = extractFeatures(*wav);
     if (!track) return track.error();
     audio10 = resampleTrack(*track, int(kModelFps));
   }
-  return extractTakeFrames(file->motion, audio10 ? &*audio10 : nullptr, bvh.string());
+  return extractTakeFrames(file->motion, *layout, audio10 ? &*audio10 : nullptr);
 }
 
 } // namespace twh

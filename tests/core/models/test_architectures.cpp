@@ -1,4 +1,5 @@
 #include "core/models/FingerModel.h"
+#include "tests/core/models/TwhLayout.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -6,6 +7,7 @@
 #include <random>
 
 using namespace twh;
+using namespace twh::test;
 
 namespace {
 
@@ -29,7 +31,7 @@ std::size_t lstm(std::size_t in, std::size_t hidden, std::size_t biases) {
 }
 
 std::size_t expectedParameters(Architecture arch, Preset preset) {
-  const ModelSizes s = makeModelSpec(arch, preset).sizes;
+  const ModelSizes s = twhModelSpec(arch, preset).sizes;
   const std::size_t h = std::size_t(s.hidden), r = std::size_t(s.recurrent),
                     z = std::size_t(s.latent);
   switch (arch) {
@@ -50,23 +52,23 @@ std::size_t expectedParameters(Architecture arch, Preset preset) {
 TEST_CASE("parameter counts follow the presets") {
   for (Architecture arch : {Architecture::Tcn, Architecture::Lstm, Architecture::Vrnn})
     for (Preset preset : {Preset::Paper, Preset::Small}) {
-      auto model = createFingerModel(makeModelSpec(arch, preset), 1);
+      auto model = createFingerModel(twhModelSpec(arch, preset), 1);
       INFO(architectureName(arch) << " " << presetName(preset));
       CHECK(model->parameterCount() == expectedParameters(arch, preset));
     }
   // The paper's models are about 30M parameters.
-  CHECK(createFingerModel(makeModelSpec(Architecture::Tcn, Preset::Paper), 1)->parameterCount() ==
+  CHECK(createFingerModel(twhModelSpec(Architecture::Tcn, Preset::Paper), 1)->parameterCount() ==
         29480136);
-  CHECK(createFingerModel(makeModelSpec(Architecture::Lstm, Preset::Paper), 1)->parameterCount() ==
+  CHECK(createFingerModel(twhModelSpec(Architecture::Lstm, Preset::Paper), 1)->parameterCount() ==
         4743336);
-  CHECK(createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Paper), 1)->parameterCount() ==
+  CHECK(createFingerModel(twhModelSpec(Architecture::Vrnn, Preset::Paper), 1)->parameterCount() ==
         37126136);
 }
 
 TEST_CASE("each model maps a whole take to one output frame per input frame") {
   const std::vector<float> inputs = randomInputs(130, 3);
   for (Architecture arch : {Architecture::Tcn, Architecture::Lstm, Architecture::Vrnn}) {
-    auto model = createFingerModel(makeModelSpec(arch, Preset::Small), 1);
+    auto model = createFingerModel(twhModelSpec(arch, Preset::Small), 1);
     const std::vector<float> out = model->synthesize(inputs, 130, 5);
     INFO(architectureName(arch));
     REQUIRE(out.size() == 130 * 136);
@@ -75,7 +77,7 @@ TEST_CASE("each model maps a whole take to one output frame per input frame") {
 }
 
 TEST_CASE("the TCN sees exactly the previous 100 frames") {
-  auto model = createFingerModel(makeModelSpec(Architecture::Tcn, Preset::Small), 2);
+  auto model = createFingerModel(twhModelSpec(Architecture::Tcn, Preset::Small), 2);
   CHECK(model->historyFrames() == 99);
   std::vector<float> inputs = randomInputs(260, 4);
   const std::vector<float> before = model->synthesize(inputs, 260, 0);
@@ -97,9 +99,9 @@ TEST_CASE("the TCN sees exactly the previous 100 frames") {
 
 TEST_CASE("the same seed gives the same model and the same VRNN samples") {
   const std::vector<float> inputs = randomInputs(40, 5);
-  auto a = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 9);
-  auto b = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 9);
-  auto c = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 10);
+  auto a = createFingerModel(twhModelSpec(Architecture::Vrnn, Preset::Small), 9);
+  auto b = createFingerModel(twhModelSpec(Architecture::Vrnn, Preset::Small), 9);
+  auto c = createFingerModel(twhModelSpec(Architecture::Vrnn, Preset::Small), 10);
   CHECK(a->synthesize(inputs, 40, 1) == b->synthesize(inputs, 40, 1));
   CHECK(a->synthesize(inputs, 40, 1) == a->synthesize(inputs, 40, 1));
   CHECK(a->synthesize(inputs, 40, 1) != a->synthesize(inputs, 40, 2));
@@ -121,7 +123,7 @@ TEST_CASE("the VRNN samples a long take in segments as it does frame after frame
   // 600 frames of the small preset: 18 segments of 32 frames, each after a warm-up of 32
   // (one training window), the last one padded with zeros past the end of the take.
   const std::vector<float> inputs = randomInputs(600, 6);
-  auto model = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 3);
+  auto model = createFingerModel(twhModelSpec(Architecture::Vrnn, Preset::Small), 3);
   const std::vector<float> segmented = model->synthesize(inputs, 600, 7);
   CHECK(model->synthesize(inputs, 600, 7) == segmented);
   model->setExactRecurrence(true);
@@ -137,7 +139,7 @@ TEST_CASE("the VRNN samples a long take in segments as it does frame after frame
 
 TEST_CASE("the VRNN samples a take too short for a segment batch frame after frame") {
   const std::vector<float> inputs = randomInputs(150, 7);
-  auto model = createFingerModel(makeModelSpec(Architecture::Vrnn, Preset::Small), 4);
+  auto model = createFingerModel(twhModelSpec(Architecture::Vrnn, Preset::Small), 4);
   const std::vector<float> segmented = model->synthesize(inputs, 150, 2);
   model->setExactRecurrence(true);
   CHECK(model->synthesize(inputs, 150, 2) == segmented);

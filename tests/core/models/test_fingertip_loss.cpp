@@ -1,4 +1,5 @@
 #include "core/models/FingertipLoss.h"
+#include "tests/core/models/TwhLayout.h"
 #include "core/models/Synthesize.h"
 #include "core/models/Trainer.h"
 #include "core/motion/BvhReader.h"
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 using namespace twh;
+using namespace twh::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -42,7 +44,7 @@ double tipErrorCm(FingerSynthesizer& synthesizer, const Motion& take) {
   auto synthesized = synthesizeFingers(synthesizer, take, nullptr, 1, "take");
   REQUIRE(synthesized.ok());
   FingerScoreAccumulator scores;
-  REQUIRE(scores.add(*synthesized, take, "take").ok());
+  REQUIRE(scores.add(*synthesized, take, twhLayout(), "take").ok());
   return scores.scores().tipErrorCm;
 }
 
@@ -53,18 +55,19 @@ TEST_CASE("the TCN's fingertip loss equals forward kinematics of the decoded out
   options.seconds = 8;
   options.seed = 23;
   const Motion motion = generateDemoMotion(options);
-  auto frames = extractTakeFrames(motion, nullptr, "demo");
-  auto chains = readFingerChains(motion, "demo");
-  REQUIRE(frames.ok());
+  const TakeFrames taken = extractTakeFrames(motion, twhLayout(), nullptr);
+  const TakeFrames* frames = &taken;
+  auto chains = readFingerChains(motion, twhLayout(), "demo");
   REQUIRE(chains.ok());
-  DistalAxisEstimator estimator;
+  DistalAxisEstimator estimator(twhLayout());
   estimator.add(*frames);
   FingertipLoss loss;
   loss.weight = 0.5;
+  loss.layout = twhLayout();
   loss.chains = *chains;
   loss.axes = estimator.axes();
   NormalisationBuilder inputStats(kInputDim), outputStats(kOutputDim);
-  std::vector<float> targets = encodeOutputs(*frames, loss.axes);
+  std::vector<float> targets = encodeOutputs(*frames, twhLayout(), loss.axes);
   inputStats.add(frames->inputs);
   outputStats.add(targets);
   const Normalisation inputs = inputStats.build();
@@ -73,7 +76,7 @@ TEST_CASE("the TCN's fingertip loss equals forward kinematics of the decoded out
   std::vector<float> normalisedInputs = frames->inputs;
   inputs.normalise(normalisedInputs);
 
-  auto model = createFingerModel(makeModelSpec(Architecture::Tcn, Preset::Small), 3);
+  auto model = createFingerModel(twhModelSpec(Architecture::Tcn, Preset::Small), 3);
   REQUIRE_FALSE(model->useFingertipLoss(loss).has_value());
   const std::size_t n = frames->frames;
   std::vector<float> outputs = model->synthesize(normalisedInputs, n, 0);
@@ -94,14 +97,14 @@ TEST_CASE("the TCN's fingertip loss equals forward kinematics of the decoded out
   std::vector<float> a = outputs, b = targets;
   loss.outputs.denormalise(a, kOutputDim);
   loss.outputs.denormalise(b, kOutputDim);
-  const auto ra = decodeFingerRotations(a, kOutputDim, n, loss.axes);
-  const auto rb = decodeFingerRotations(b, kOutputDim, n, loss.axes);
+  const auto ra = decodeFingerRotations(a, kOutputDim, n, twhLayout(), loss.axes);
+  const auto rb = decodeFingerRotations(b, kOutputDim, n, twhLayout(), loss.axes);
   double tips = 0.0;
   for (std::size_t f = 0; f < n; ++f) {
     const auto ta = fingertipPositions(
-        *chains, std::span(ra.data() + f * kFingerJointCount, kFingerJointCount));
+        *chains, twhLayout(), std::span(ra.data() + f * kFingerJointCount, kFingerJointCount));
     const auto tb = fingertipPositions(
-        *chains, std::span(rb.data() + f * kFingerJointCount, kFingerJointCount));
+        *chains, twhLayout(), std::span(rb.data() + f * kFingerJointCount, kFingerJointCount));
     for (std::size_t k = 0; k < kFingertipCount; ++k)
       tips += glm::dot(ta[k] - tb[k], ta[k] - tb[k]);
   }
@@ -141,13 +144,14 @@ TEST_CASE("training with the fingertip loss lowers the fingertip error from its 
 
 TEST_CASE("only the TCN takes the fingertip loss, and only with a positive weight") {
   FingertipLoss loss;
+  loss.layout = twhLayout();
   loss.outputs.mean.assign(kOutputDim, 0.0f);
   loss.outputs.std.assign(kOutputDim, 1.0f);
-  auto lstm = createFingerModel(makeModelSpec(Architecture::Lstm, Preset::Small), 1);
+  auto lstm = createFingerModel(twhModelSpec(Architecture::Lstm, Preset::Small), 1);
   loss.weight = 1.0;
   CHECK(lstm->useFingertipLoss(loss) ==
         std::optional<std::string>("the fingertip-position loss is for the TCN only, not lstm"));
-  auto tcn = createFingerModel(makeModelSpec(Architecture::Tcn, Preset::Small), 1);
+  auto tcn = createFingerModel(twhModelSpec(Architecture::Tcn, Preset::Small), 1);
   loss.weight = 0.0;
   CHECK(tcn->useFingertipLoss(loss) ==
         std::optional<std::string>("the fingertip-loss weight must be positive"));

@@ -1,10 +1,12 @@
 #include "core/models/ModelFile.h"
+#include "tests/core/models/TwhLayout.h"
 
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <random>
 
 using namespace twh;
+using namespace twh::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -15,7 +17,8 @@ fs::path tempFile(const std::string& name) {
 
 FingerSynthesizer smallSynthesizer(Architecture arch) {
   FingerSynthesizer s;
-  s.model = createFingerModel(makeModelSpec(arch, Preset::Small), 3);
+  s.model = createFingerModel(twhModelSpec(arch, Preset::Small), 3);
+  s.axes.resize(twhLayout().distalCount());
   for (std::size_t i = 0; i < s.axes.size(); ++i)
     s.axes[i] = glm::normalize(glm::dvec3(0.1 * double(i), 0.2, 1.0));
   s.inputs.mean.assign(kInputDim, 0.5f);
@@ -82,12 +85,12 @@ TEST_CASE("bad model files are refused with a clear message") {
   CHECK(refusal("PK\x03\x04 a zip, maybe a TorchScript archive") ==
         "not a TWH model file (bad magic)");
   std::string future = good;
-  future[8] = 2;
+  future[8] = 3;
   CHECK(refusal(future) ==
-        "model file version 2 is newer than this build reads (1); update TWH Studio");
+        "model file version 3 is newer than this build reads (2); update TWH Studio");
   std::string old = good;
   old[8] = 0;
-  CHECK(refusal(old) == "model file version 0 is not supported (expected 1)");
+  CHECK(refusal(old) == "model file version 0 is not supported (expected 1 to 2)");
   CHECK(refusal(good.substr(0, 30)) == "truncated model file (header)");
   CHECK(refusal(good.substr(0, good.size() - 10)).starts_with("truncated or padded model file"));
   std::string damaged = good;
@@ -103,7 +106,7 @@ TEST_CASE("bad model files are refused with a clear message") {
   CHECK(refusal(otherArch) == "unknown architecture 'gru!'");
   std::string otherLayout = good;
   otherLayout.replace(otherLayout.find("\"b_l_index2.angle\""), 18, "\"b_l_index9.angle\"");
-  CHECK(refusal(otherLayout) == "output layout differs from this build's");
+  CHECK(refusal(otherLayout) == "output layout differs from the skeleton's");
   std::string badJson = good;
   badJson[20] = '[';
   CHECK(refusal(badJson) == "model header is not valid JSON");

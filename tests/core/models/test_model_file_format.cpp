@@ -1,4 +1,5 @@
 #include "core/models/ModelFileFormat.h"
+#include "tests/core/models/TwhLayout.h"
 #include "tests/core/models/MalformedModels.h"
 
 #include <catch2/catch.hpp>
@@ -6,6 +7,7 @@
 #include <string>
 
 using namespace twh;
+using namespace twh::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -17,7 +19,8 @@ std::string readBytes(const fs::path& path) {
 
 ModelFileContents twoTensors() {
   ModelFileContents c;
-  c.spec = makeModelSpec(Architecture::Vrnn, Preset::Small);
+  c.spec = twhModelSpec(Architecture::Vrnn, Preset::Small);
+  c.axes.resize(twhLayout().distalCount());
   for (std::size_t i = 0; i < c.axes.size(); ++i)
     c.axes[i] = glm::normalize(glm::dvec3(0.3, -0.1 * double(i), 1.0));
   c.inputs.mean.assign(kInputDim, 0.125f);

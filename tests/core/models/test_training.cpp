@@ -1,4 +1,5 @@
 #include "core/features/ExtractFeatures.h"
+#include "tests/core/models/TwhLayout.h"
 #include "core/models/Synthesize.h"
 #include "core/models/Trainer.h"
 #include "core/motion/BvhReader.h"
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 using namespace twh;
+using namespace twh::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -107,7 +109,7 @@ TEST_CASE("synthesis replaces finger rotations and nothing else") {
   auto synthesized = synthesizeFingers(*trained, motion, nullptr, 1, "take1.bvh");
   REQUIRE(synthesized.ok());
   REQUIRE(synthesized->frameCount == motion.frameCount);
-  const auto joints = findSkeletonJoints(motion.skeleton, "");
+  const SynthesisLayout* joints = &twhLayout();
   std::vector<bool> finger(motion.skeleton.channelCount, false);
   for (int j : joints->fingers)
     for (auto index : motion.skeleton.sampling[std::size_t(j)].rotationIndex)
@@ -144,7 +146,8 @@ TEST_CASE("each shipped demo model beats the mean pose on held-out demo takes") 
     for (std::size_t f = 0; f < frames; ++f)
       mean.insert(mean.end(), synthesizer->outputs.mean.begin(), synthesizer->outputs.mean.end());
     auto meanPose = writeFingerRotations(
-        take.motion, decodeFingerRotations(mean, kOutputDim, frames, synthesizer->axes), frames);
+        take.motion, twhLayout().fingers,
+        decodeFingerRotations(mean, kOutputDim, frames, twhLayout(), synthesizer->axes), frames);
     REQUIRE(meanPose.ok());
     const double model = *fingerAngleErrorDegrees(*synthesized, take.motion);
     const double baseline = *fingerAngleErrorDegrees(*meanPose, take.motion);

@@ -41,7 +41,10 @@ TEST_CASE("the feature cache stores, reuses and invalidates take frames") {
   // Voice features arrive in the inputs.
   float loudest = 0;
   for (std::size_t f = 0; f < first->frames; ++f)
-    loudest = std::max(loudest, first->inputs[f * kInputDim + 182]);
+    loudest = std::max(loudest, first->inputs[f * 184 + 182]);
+  CHECK(first->inputDim == 184);
+  CHECK(first->fingerJoints == 32);
+  CHECK(first->layoutFingerprint == twhSynthesisSkeleton().layout.fingerprint());
   CHECK(loudest > 0.1f);
 
   auto second = cache.load(take->bvh, take->wav, &fromCache);
@@ -82,18 +85,22 @@ TEST_CASE("the feature cache stores, reuses and invalidates take frames") {
 TEST_CASE("cache file bodies are checked on decoding") {
   TakeFrames frames;
   frames.frames = 2;
-  frames.inputs.assign(2 * kInputDim, 1.5f);
-  frames.fingerQuats.assign(2 * kFingerJointCount * 4, 0.5f);
+  frames.inputDim = 184;
+  frames.fingerJoints = 32;
+  frames.layoutFingerprint = 7;
+  frames.inputs.assign(2 * 184, 1.5f);
+  frames.fingerQuats.assign(2 * 32 * 4, 0.5f);
   const std::string bytes = encodeTakeFrames(frames, 42);
   auto back = decodeTakeFrames(bytes, 42, "x.twhf");
   REQUIRE(back.ok());
   CHECK(back->inputs == frames.inputs);
+  CHECK(back->layoutFingerprint == 7);
   CHECK(decodeTakeFrames(bytes, 43, "x.twhf").error().message ==
         "feature cache key does not match the take");
   CHECK(decodeTakeFrames(bytes.substr(0, bytes.size() - 4), 42, "x.twhf").error().message ==
         "feature cache file is truncated or oversized");
   std::string wrongVersion = bytes;
-  wrongVersion[4] = char(kPipelineVersion + 1);
+  wrongVersion[4] = char(kCacheFileVersion + 1);
   CHECK(decodeTakeFrames(wrongVersion, 42, "x.twhf").error().message ==
         "feature cache from another pipeline version");
   CHECK(decodeTakeFrames("TWHX", 42, "x.twhf").error().message == "not a feature cache file");

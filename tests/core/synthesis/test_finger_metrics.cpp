@@ -41,9 +41,18 @@ Motion turned(const Motion& motion, int joint, const glm::dvec3& axis, double de
   return out;
 }
 
+const SynthesisLayout& demoLayout() {
+  static const SynthesisLayout layout =
+      makeSynthesisLayout(demoMotion().skeleton, inferJointRoles(demoMotion().skeleton), "demo")
+          .value();
+  return layout;
+}
+
+constexpr std::size_t kFingerJointCount = 32, kFingertipCount = 10, kInputDim = 184;
+
 FingerScores score(const Motion& synthesized, const Motion& captured) {
   FingerScoreAccumulator accumulator;
-  REQUIRE(accumulator.add(synthesized, captured, "demo.bvh").ok());
+  REQUIRE(accumulator.add(synthesized, captured, demoLayout(), "demo.bvh").ok());
   return accumulator.scores();
 }
 
@@ -60,8 +69,7 @@ TEST_CASE("identical fingers score zero error and the captured jerk") {
 }
 
 TEST_CASE("a known rotation offset of every finger joint gives that angle") {
-  const auto joints = findSkeletonJoints(demoMotion().skeleton, "demo");
-  REQUIRE(joints.ok());
+  const SynthesisLayout* joints = &demoLayout();
   Motion offset = demoMotion();
   const glm::dquat turn = glm::angleAxis(glm::radians(12.0), glm::normalize(glm::dvec3(1, 2, 3)));
   for (std::size_t f = 0; f < offset.frameCount; ++f)
@@ -75,7 +83,7 @@ TEST_CASE("a known rotation offset of every finger joint gives that angle") {
 
 TEST_CASE("turning the last joint of one chain moves only its fingertip, by the chord") {
   const Motion& motion = demoMotion();
-  auto chains = readFingerChains(motion, "demo");
+  auto chains = readFingerChains(motion, demoLayout(), "demo");
   REQUIRE(chains.ok());
   const int index3 = motion.skeleton.find("b_l_index3");
   REQUIRE(index3 >= 0);
@@ -86,8 +94,8 @@ TEST_CASE("turning the last joint of one chain moves only its fingertip, by the 
   const double chord = 2.0 * glm::length(tip) * std::sin(glm::radians(degrees) / 2.0);
   REQUIRE(chord > 0.5);
 
-  auto before = fingertipTrack(motion, "demo");
-  auto after = fingertipTrack(moved, "demo");
+  auto before = fingertipTrack(motion, demoLayout(), "demo");
+  auto after = fingertipTrack(moved, demoLayout(), "demo");
   REQUIRE(before.ok());
   REQUIRE(after.ok());
   for (std::size_t k = 0; k < kFingertipCount; ++k)
@@ -99,16 +107,15 @@ TEST_CASE("turning the last joint of one chain moves only its fingertip, by the 
 
 TEST_CASE("fingertip positions from chain offsets agree with the take's own pose") {
   const Motion& motion = demoMotion();
-  auto chains = readFingerChains(motion, "demo");
-  auto track = fingertipTrack(motion, "demo");
-  auto joints = findSkeletonJoints(motion.skeleton, "demo");
+  auto chains = readFingerChains(motion, demoLayout(), "demo");
+  auto track = fingertipTrack(motion, demoLayout(), "demo");
+  const SynthesisLayout* joints = &demoLayout();
   REQUIRE(chains.ok());
   REQUIRE(track.ok());
-  REQUIRE(joints.ok());
   std::array<glm::dquat, kFingerJointCount> rotations;
   for (std::size_t i = 0; i < kFingerJointCount; ++i)
     rotations[i] = jointRotation(motion, 0, joints->fingers[i]);
-  const auto tips = fingertipPositions(*chains, rotations);
+  const auto tips = fingertipPositions(*chains, demoLayout(), rotations);
   for (std::size_t k = 0; k < kFingertipCount; ++k)
     CHECK(glm::length(tips[k] - (*track)[k]) < 1e-9);
   // The index finger of the TWH skeleton is about 16 cm from wrist to tip.
@@ -119,7 +126,7 @@ TEST_CASE("chains are refused when a finger hangs elsewhere") {
   Motion motion = demoMotion();
   const int index2 = motion.skeleton.find("b_r_index2");
   motion.skeleton.parents[std::size_t(index2)] = motion.skeleton.find("b_r_wrist");
-  auto chains = readFingerChains(motion, "odd.bvh");
+  auto chains = readFingerChains(motion, demoLayout(), "odd.bvh");
   REQUIRE_FALSE(chains.ok());
   CHECK(chains.error().text() ==
         "odd.bvh: finger joint 'b_r_index2' is not a child of 'b_r_index1'");
@@ -137,10 +144,10 @@ TEST_CASE("Hellinger distance of hand-made histograms") {
 }
 
 TEST_CASE("baselines: the nearest neighbour of a training frame is itself") {
-  auto frames = extractTakeFrames(demoMotion(), nullptr, "demo.bvh");
-  REQUIRE(frames.ok());
+  const TakeFrames taken = extractTakeFrames(demoMotion(), demoLayout(), nullptr);
+  const TakeFrames* frames = &taken;
   FingerBaselines baselines;
-  baselines.add(*frames);
+  REQUIRE(baselines.add(*frames).ok());
   baselines.finish();
   REQUIRE(baselines.frames() == frames->frames);
   const auto nearest = baselines.nearestNeighbour(*frames);
@@ -152,12 +159,12 @@ TEST_CASE("baselines: the nearest neighbour of a training frame is itself") {
 }
 
 TEST_CASE("baselines: past the cap the nearest neighbour searches a seeded sample") {
-  auto frames = extractTakeFrames(demoMotion(), nullptr, "demo.bvh"); // 6 s: 60 frames
-  REQUIRE(frames.ok());
+  const TakeFrames taken = extractTakeFrames(demoMotion(), demoLayout(), nullptr); // 60 frames
+  const TakeFrames* frames = &taken;
   REQUIRE(frames->frames > 40);
   FingerBaselines all, capped(20, 7), again(20, 7), other(20, 8);
   for (FingerBaselines* b : {&all, &capped, &again, &other}) {
-    b->add(*frames);
+    REQUIRE(b->add(*frames).ok());
     b->finish();
   }
   CHECK(capped.frames() == frames->frames);
@@ -192,6 +199,8 @@ TEST_CASE("baselines: the mean pose averages rotations whatever their sign") {
   TakeFrames take;
   take.frames = 2;
   take.hasFingers = true;
+  take.inputDim = kInputDim;
+  take.fingerJoints = kFingerJointCount;
   take.inputs.assign(2 * kInputDim, 0.0f);
   for (std::size_t f = 0; f < 2; ++f)
     for (std::size_t j = 0; j < kFingerJointCount; ++j) {
@@ -203,10 +212,14 @@ TEST_CASE("baselines: the mean pose averages rotations whatever their sign") {
         take.fingerQuats.push_back(float(v));
     }
   FingerBaselines baselines;
-  baselines.add(take);
+  REQUIRE(baselines.add(take).ok());
   TakeFrames without = take;
   without.hasFingers = false;
-  baselines.add(without);
+  REQUIRE(baselines.add(without).ok());
+  TakeFrames otherLayout = take;
+  otherLayout.layoutFingerprint = 1;
+  CHECK(baselines.add(otherLayout).error().message ==
+        "the baselines' takes have skeletons of different layouts");
   baselines.finish();
   CHECK(baselines.frames() == 2);
   const auto mean = baselines.meanPose(3);

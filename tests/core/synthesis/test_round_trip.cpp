@@ -23,27 +23,29 @@ TEST_CASE("captured fingers -> outputs -> rotations reproduce the capture") {
   options.seconds = 12;
   options.seed = 7;
   const Motion motion = generateDemoMotion(options);
-  auto frames = extractTakeFrames(motion, nullptr, "demo.bvh");
-  REQUIRE(frames.ok());
-  DistalAxisEstimator estimator;
+  const SynthesisLayout layout =
+      makeSynthesisLayout(motion.skeleton, inferJointRoles(motion.skeleton), "demo.bvh").value();
+  const std::size_t kOutputDim = layout.outputDim(), kFingerValueDim = layout.fingerValueDim();
+  const TakeFrames taken = extractTakeFrames(motion, layout, nullptr);
+  const TakeFrames* frames = &taken;
+  DistalAxisEstimator estimator(layout);
   estimator.add(*frames);
   const DistalAxes axes = estimator.axes();
   // The demo curls distal joints about their Z axis toward the palm.
   for (const glm::dvec3& axis : axes)
     CHECK(std::abs(axis.z) == Approx(1).margin(1e-3));
 
-  const std::vector<float> outputs = encodeOutputs(*frames, axes);
+  const std::vector<float> outputs = encodeOutputs(*frames, layout, axes);
   REQUIRE(outputs.size() == frames->frames * kOutputDim);
   for (std::size_t i = 0; i < kFingerValueDim; ++i)
     CHECK(outputs[3 * kOutputDim + kFingerValueDim + i] ==
           Approx(outputs[3 * kOutputDim + i] - outputs[2 * kOutputDim + i]).margin(1e-6));
 
   const std::vector<glm::dquat> rotations =
-      decodeFingerRotations(outputs, kOutputDim, frames->frames, axes);
-  auto written = writeFingerRotations(motion, rotations, frames->frames);
+      decodeFingerRotations(outputs, kOutputDim, frames->frames, layout, axes);
+  auto written = writeFingerRotations(motion, layout.fingers, rotations, frames->frames);
   REQUIRE(written.ok());
-  const auto joints = findSkeletonJoints(motion.skeleton, "");
-  REQUIRE(joints.ok());
+  const SynthesisLayout* joints = &layout;
   double worst = 0.0;
   for (std::size_t k = 0; k < frames->frames; ++k)
     for (int joint : joints->fingers)
@@ -77,8 +79,9 @@ TEST_CASE("writing fingers refuses a wrong number of rotations") {
   DemoTakeOptions options;
   options.seconds = 2;
   const Motion motion = generateDemoMotion(options);
-  const std::vector<glm::dquat> rotations(5 * kFingerJointCount + 1);
-  auto written = writeFingerRotations(motion, rotations, 5);
+  const std::vector<int> fingers = inferJointRoles(motion.skeleton).fingerJoints();
+  const std::vector<glm::dquat> rotations(5 * 32 + 1);
+  auto written = writeFingerRotations(motion, fingers, rotations, 5);
   REQUIRE_FALSE(written.ok());
   CHECK(written.error().message == "finger rotations: expected 5 x 32 rotations, got 161");
 }
