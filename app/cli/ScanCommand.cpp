@@ -1,10 +1,13 @@
 #include "app/cli/CommandLine.h"
 #include "app/cli/Commands.h"
+#include "core/motion/BvhReader.h"
+#include "core/motion/JointRoles.h"
 #include "core/takes/TakeScanner.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 namespace twh::cli {
@@ -13,6 +16,24 @@ namespace {
 
 nlohmann::ordered_json pathOrNull(const std::optional<std::filesystem::path>& path) {
   return path ? nlohmann::ordered_json(path->string()) : nlohmann::ordered_json(nullptr);
+}
+
+/// Finger joints of the participants whose file names say nothing of fingers, by BVH path,
+/// from their skeleton (the file's header only); absent where the name decided or the
+/// header did not read. A skeleton without finger joints has no finger capture: those
+/// become Excluded.
+std::map<std::string, long> readFingerJoints(TakeScan& scan) {
+  std::map<std::string, long> out;
+  for (Take& take : scan.takes)
+    for (TakeParticipant& participant : take.participants) {
+      if (participant.fingers != FingerCapture::Unknown) continue;
+      auto skeleton = readBvhSkeleton(participant.bvh);
+      if (!skeleton) continue;
+      const std::size_t joints = inferJointRoles(*skeleton).fingerJoints().size();
+      out[participant.bvh.string()] = long(joints);
+      if (joints == 0) participant.fingers = FingerCapture::Excluded;
+    }
+  return out;
 }
 
 nlohmann::ordered_json fingersJson(FingerCapture fingers) {
@@ -32,7 +53,15 @@ const char* fingersWord(FingerCapture fingers) {
   return "unknown";
 }
 
-void printJson(const TakeScan& scan) {
+using FingerJoints = std::map<std::string, long>;
+
+nlohmann::ordered_json fingerJointsJson(const FingerJoints& joints,
+                                        const TakeParticipant& participant) {
+  const auto it = joints.find(participant.bvh.string());
+  return it == joints.end() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(it->second);
+}
+
+void printJson(const TakeScan& scan, const FingerJoints& joints) {
   nlohmann::ordered_json takes = nlohmann::ordered_json::array();
   for (const Take& take : scan.takes) {
     nlohmann::ordered_json participants = nlohmann::ordered_json::array();
@@ -41,7 +70,8 @@ void printJson(const TakeScan& scan) {
                               {"bvh", participant.bvh.string()},
                               {"wav", pathOrNull(participant.wav)},
                               {"tsv", pathOrNull(participant.tsv)},
-                              {"fingers", fingersJson(participant.fingers)}});
+                              {"fingers", fingersJson(participant.fingers)},
+                              {"finger_joints", fingerJointsJson(joints, participant)}});
     takes.push_back(
         {{"name", take.name}, {"scheme", schemeName(take.scheme)}, {"participants", participants}});
   }
@@ -53,7 +83,8 @@ void printJson(const TakeScan& scan) {
   std::cout << out.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
 }
 
-void printText(const TakeScan& scan, const std::filesystem::path& folder) {
+void printText(const TakeScan& scan, const FingerJoints& joints,
+               const std::filesystem::path& folder) {
   std::size_t nameWidth = 0;
   std::size_t schemeWidth = 0;
   for (const Take& take : scan.takes) {
@@ -68,7 +99,10 @@ void printText(const TakeScan& scan, const std::filesystem::path& folder) {
     for (const TakeParticipant& participant : take.participants) {
       line += "  " + participant.role + " (audio " + (participant.wav ? "yes" : "no");
       if (participant.tsv) line += ", transcript yes";
-      line += std::string(", fingers ") + fingersWord(participant.fingers) + ")";
+      line += std::string(", fingers ") + fingersWord(participant.fingers);
+      if (const auto it = joints.find(participant.bvh.string()); it != joints.end())
+        line += " (" + std::to_string(it->second) + " finger joints)";
+      line += ")";
     }
     std::cout << line << "\n";
   }
@@ -89,7 +123,9 @@ int runScan(const std::vector<std::string>& args) {
                   "Finds the takes in DIR and its sub-folders by file name: pairs each BVH with\n"
                   "its WAV and TSV by the TWH and GENEA naming schemes, else by the same file\n"
                   "name in one folder or in bvh/ wav/ tsv/ sibling folders, and lists the WAV\n"
-                  "and TSV files no BVH claimed. Folder links are not followed.",
+                  "and TSV files no BVH claimed. Folder links are not followed. Where the names\n"
+                  "say nothing of fingers, the BVH's skeleton (its header) gives the number of\n"
+                  "finger joints; a skeleton without any has no finger capture.",
                   {{"json", "", "print the takes as JSON instead of one line per take"}});
   if (auto error = cli.parse(args)) return failUsage(*error);
   if (cli.helpRequested()) {
@@ -98,14 +134,15 @@ int runScan(const std::vector<std::string>& args) {
   }
   if (cli.positional().size() != 1) return failUsage("scan expects one folder (see --help)");
   const std::filesystem::path folder = cli.positional().front();
-  const Result<TakeScan> scan = scanTakes(folder);
+  Result<TakeScan> scan = scanTakes(folder);
   if (!scan) return failUsage(scan.error().text());
   for (const std::string& warning : scan->warnings)
     std::cerr << "twh: warning: " << warning << "\n";
+  const FingerJoints joints = readFingerJoints(*scan);
   if (cli.has("json"))
-    printJson(*scan);
+    printJson(*scan, joints);
   else
-    printText(*scan, folder);
+    printText(*scan, joints, folder);
   return 0;
 }
 

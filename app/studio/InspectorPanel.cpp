@@ -11,6 +11,25 @@
 
 namespace twh::studio {
 
+namespace {
+
+/// "finger: thumb 2, left", "upper_arm, right", "pelvis" and "(from name)" / "(from file)"
+/// where the chain did not decide it.
+QString roleText(const JointRoleInfo& info) {
+  QString text = QString::fromUtf8(roleName(info.role).data());
+  if (info.role == JointRole::Finger)
+    text += QStringLiteral(": %1 %2")
+                .arg(QString::fromUtf8(fingerName(info.finger).data()))
+                .arg(info.segment);
+  if (info.side != BodySide::Center)
+    text += QStringLiteral(", ") + QString::fromUtf8(sideName(info.side).data());
+  if (info.source != RoleSource::Chain)
+    text += QStringLiteral(" (from %1)").arg(QString::fromUtf8(sourceName(info.source).data()));
+  return text;
+}
+
+} // namespace
+
 InspectorPanel::InspectorPanel(QWidget* parent)
     : QWidget(parent), facts_(new QFormLayout), joints_(new QTreeWidget) {
   auto* layout = new QVBoxLayout(this);
@@ -24,8 +43,8 @@ InspectorPanel::InspectorPanel(QWidget* parent)
   splitter->addWidget(joints_);
   splitter->setStretchFactor(1, 1);
   layout->addWidget(splitter);
-  joints_->setColumnCount(2);
-  joints_->setHeaderLabels({tr("Joint"), tr("Channels at frame")});
+  joints_->setColumnCount(3);
+  joints_->setHeaderLabels({tr("Joint"), tr("Role"), tr("Channels at frame")});
   joints_->setUniformRowHeights(true);
   joints_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
 }
@@ -53,6 +72,12 @@ int InspectorPanel::jointRowCount() const {
   return rows;
 }
 
+QString InspectorPanel::jointRole(const QString& joint) const {
+  for (QTreeWidgetItemIterator it(joints_); *it; ++it)
+    if ((*it)->text(0) == joint) return (*it)->text(1);
+  return {};
+}
+
 void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
   take_ = std::move(take);
   while (facts_->rowCount() > 0)
@@ -70,13 +95,12 @@ void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
   addFact(tr("Duration"), QString::fromStdString(formatTime(motion.durationSeconds())));
   addFact(tr("Joints"), QString::number(skeleton.jointCount()));
   addFact(tr("Channels"), QString::number(skeleton.channelCount));
-  addFact(tr("Fingers"),
-          !take_->fingers.present() ? tr("no finger joints")
-          : take_->fingers.hasFingers()
-              ? tr("captured (%1 finger joints, range %2°)")
-                    .arg(take_->fingers.jointCount)
-                    .arg(take_->fingers.rangeDegrees, 0, 'f', 1)
-              : tr("fixed pose (%1 finger joints)").arg(take_->fingers.jointCount));
+  addFact(tr("Fingers"), !take_->fingers.present() ? tr("no finger joints")
+                         : take_->fingers.hasFingers()
+                             ? tr("captured (%1 finger joints, range %2°)")
+                                   .arg(take_->fingers.jointCount)
+                                   .arg(take_->fingers.rangeDegrees, 0, 'f', 1)
+                             : tr("fixed pose (%1 finger joints)").arg(take_->fingers.jointCount));
   if (take_->audio) {
     addFact(tr("Audio"), QString::fromStdString(take_->files.wav->filename().string()));
     addFact(tr("Sample rate"), tr("%1 Hz, %2 channel(s) in file")
@@ -98,6 +122,7 @@ void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
     auto* item =
         parent < 0 ? new QTreeWidgetItem(joints_) : new QTreeWidgetItem(items[std::size_t(parent)]);
     item->setText(0, QString::fromStdString(skeleton.names[j]));
+    item->setText(1, roleText(take_->roles.joints[j]));
     items[j] = item;
   }
   joints_->expandToDepth(3);
@@ -120,7 +145,7 @@ void InspectorPanel::setFrame(std::int64_t frame) {
                   .arg(axis)
                   .arg(values[channels.first + c], 0, 'f', 2);
     }
-    (*it)->setText(1, text.trimmed());
+    (*it)->setText(2, text.trimmed());
   }
 }
 

@@ -25,6 +25,8 @@ public:
   /// The value of a fact by its label ("Frames"), for tests; empty if absent.
   QString fact(const QString& label) const;
   int jointRowCount() const;
+  /// The Role column of the joint row named `joint` (empty when there is none).
+  QString jointRole(const QString& joint) const;
 
 public slots:
   void setFrame(std::int64_t frame);

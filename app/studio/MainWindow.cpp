@@ -179,6 +179,11 @@ void MainWindow::createActions() {
     if (!path.isEmpty()) pairAudio(path);
   });
   openDemoAction_ = action(tr("Open &Demo Take"), {}, &MainWindow::openDemoTake);
+  rolesAction_ = action(tr("Joint &Roles..."), {}, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Pick a roles file for the take's skeleton"), {},
+                                                      tr("Roles (*.json);;All files (*)"));
+    if (!path.isEmpty()) openRolesFile(path);
+  });
   exportClipAction_ =
       action(tr("&Export Clip..."), QKeySequence(tr("Ctrl+E")), &MainWindow::showExportDialog);
   quitAction_ = action(tr("&Quit"), QKeySequence::Quit, &QWidget::close);
@@ -233,6 +238,7 @@ void MainWindow::createMenus() {
   file->addAction(openAudioAction_);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addAction(openDemoAction_);
+  file->addAction(rolesAction_);
   file->addSeparator();
   file->addAction(exportClipAction_);
   file->addSeparator();

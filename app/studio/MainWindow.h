@@ -63,6 +63,11 @@ public:
   void openFolder(const QString& path, bool remember = true);
   /// Opens the built-in demo take, generating it into the cache folder the first time.
   void openDemoTake();
+  /// Reopens the open take with the joint roles of a roles file (File > Joint Roles, or
+  /// twh-studio --roles); a file that is refused leaves the take as it was, with the error.
+  void openRolesFile(const QString& path);
+  /// The roles file the next take opened from a path uses (twh-studio --roles).
+  void setPendingRoles(const QString& path) { pendingRoles_ = path; }
 
   std::shared_ptr<const LoadedTake> take() const { return take_; }
   Transport& transport() { return transport_; }
@@ -155,6 +160,8 @@ private:
   QAction* openAudioAction_ = nullptr;
   QAction* openDemoAction_ = nullptr;
   QAction* exportClipAction_ = nullptr;
+  QAction* rolesAction_ = nullptr;
+  QString pendingRoles_;
   QAction* quitAction_ = nullptr;
   QAction* playAction_ = nullptr;
   QAction* loopAction_ = nullptr;

@@ -13,6 +13,7 @@
 #include <QStatusBar>
 #include <QUrl>
 #include <filesystem>
+#include <utility>
 
 namespace twh::studio {
 
@@ -110,11 +111,13 @@ void MainWindow::openMotionFile(const QString& path) {
   const fs::path bvh = fs::absolute(fs::path(path.toStdString()));
   auto files = std::make_shared<TakeFiles>();
   auto result = std::make_shared<Result<std::shared_ptr<const LoadedTake>>>(Error{});
+  const QString roles = std::exchange(pendingRoles_, QString());
   jobs_.start(
       tr("Opening %1").arg(QFileInfo(path).fileName()),
-      [bvh, files, result](JobControl& control) {
+      [bvh, files, result, roles](JobControl& control) {
         control.setProgress(0, QObject::tr("Pairing files"));
         *files = pairedFiles(bvh);
+        if (!roles.isEmpty()) files->roles = fs::path(roles.toStdString());
         *result = loadTake(*files, [&control](int percent, const std::string& stage) {
           control.setProgress(percent, QString::fromStdString(stage));
           return !control.cancelled();
@@ -128,6 +131,13 @@ void MainWindow::openMotionFile(const QString& path) {
         addRecent(QFileInfo(path).absoluteFilePath());
         showTake(result->value());
       });
+}
+
+void MainWindow::openRolesFile(const QString& path) {
+  if (!take_) return;
+  TakeFiles files = take_->files;
+  files.roles = fs::path(path.toStdString());
+  openTake(files);
 }
 
 void MainWindow::openTake(const TakeFiles& files) {

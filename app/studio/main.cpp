@@ -1,4 +1,5 @@
-// twh-studio [TAKE|DIR ...] [--time S] [--compare] [--screenshot FILE.png] [--settings FILE.ini]
+// twh-studio [TAKE|DIR ...] [--time S] [--compare] [--roles FILE] [--screenshot FILE.png]
+//            [--settings FILE.ini]
 #include "app/studio/MainWindow.h"
 #include "app/studio/ModelsPanel.h"
 #include "app/studio/StudioStyle.h"
@@ -80,7 +81,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption compare(
       QStringLiteral("compare"),
       QStringLiteral("Synthesize the take with every model and show the compare view."));
-  parser.addOptions({time, screenshot, settings, compare});
+  const QCommandLineOption roles(
+      QStringLiteral("roles"),
+      QStringLiteral("Joint roles file for the take given (see twh skeleton); default "
+                     "TAKE.bvh.roles.json beside it."),
+      QStringLiteral("FILE"));
+  parser.addOptions({time, screenshot, settings, compare, roles});
   parser.process(app);
 
   bool timeOk = false;
@@ -103,6 +109,7 @@ int main(int argc, char** argv) {
     environment.preferredOutput = QMediaDevices::defaultAudioOutput();
 
   twh::studio::MainWindow window(environment);
+  if (parser.isSet(roles)) window.setPendingRoles(parser.value(roles));
   if (parser.isSet(screenshot))
     scheduleScreenshot(window, parser.value(screenshot), startTime, parser.isSet(compare));
   else if (startTime > 0.0)

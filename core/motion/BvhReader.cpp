@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -31,6 +32,19 @@ Result<BvhFile> parseBvh(std::string_view text, const std::string& fileName,
   if (!hierarchy) return hierarchy.error();
   return bvh::parseMotion(std::move(hierarchy->skeleton), hierarchy->rest,
                           text.data() + text.size(), hierarchy->line, fileName, options);
+}
+
+Result<Skeleton> readBvhSkeleton(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{name, 0, std::string("cannot open: ") + std::strerror(errno)};
+  std::string head(kMaxHeaderBytes, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  if (head.empty()) return Error{name, 0, "the file is empty"};
+  auto hierarchy = bvh::parseHierarchy(head, name, true);
+  if (!hierarchy) return hierarchy.error();
+  return std::move(hierarchy->skeleton);
 }
 
 Result<BvhFile> readBvh(const std::filesystem::path& path, const BvhReadOptions& options) {

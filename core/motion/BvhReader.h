@@ -33,6 +33,12 @@ Result<BvhFile> readBvh(const std::filesystem::path& path, const BvhReadOptions&
 /// generator, which starts from the real TWH hierarchy.
 Result<Skeleton> parseBvhHierarchy(std::string_view text, const std::string& fileName);
 
+/// Only the skeleton of a BVH file, read from its first kMaxHeaderBytes (the motion is not
+/// read): what a folder scan needs to know of a take's joints. Refuses what readBvh
+/// refuses in the HIERARCHY section, and a hierarchy longer than that.
+inline constexpr std::size_t kMaxHeaderBytes = 1 << 20;
+Result<Skeleton> readBvhSkeleton(const std::filesystem::path& path);
+
 /// The same as readBvh on text in memory; `fileName` is used in messages.
 Result<BvhFile> parseBvh(std::string_view text, const std::string& fileName,
                          const BvhReadOptions& options = {});
