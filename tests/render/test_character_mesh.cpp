@@ -88,11 +88,12 @@ TEST_CASE("every finger segment carries geometry and face joints carry none") {
     for (int k = 0; k < 4; ++k)
       if (v.weights[k] > 0.5f) ++dominant[v.bones[k]];
   }
-  for (char side : {'l', 'r'})
-    for (const std::string& name : TwhFingerJoints::names(side)) {
-      INFO(name);
-      CHECK(dominant[std::size_t(skeleton.find(name))] > 50);
-    }
+  const std::vector<int> fingers = inferJointRoles(skeleton).fingerJoints();
+  CHECK(fingers.size() == 32);
+  for (int j : fingers) {
+    INFO(skeleton.names[std::size_t(j)]);
+    CHECK(dominant[std::size_t(j)] > 50);
+  }
   for (const char* face : {"b_l_eye", "b_jaw", "b_tongue2", "b_teeth"}) {
     INFO(face);
     CHECK(dominant[std::size_t(skeleton.find(face))] == 0);

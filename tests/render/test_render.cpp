@@ -57,14 +57,12 @@ std::shared_ptr<const CharacterMesh> demoMesh() {
 /// curl (Z) axis, or unchanged for 0.
 std::vector<Transform> posed(double curlDegrees) {
   Motion motion = demo();
-  const TwhFingerJoints fingers = findTwhFingerJoints(motion.skeleton);
-  for (const auto* hand : {&fingers.left, &fingers.right})
-    for (int j : *hand) {
-      const JointChannels& channels = motion.skeleton.channels[std::size_t(j)];
-      for (int c = 0; c < channels.count; ++c)
-        if (channels.types[std::size_t(c)] == ChannelType::Zrotation)
-          motion.frame(kFrame)[channels.first + std::size_t(c)] += curlDegrees;
-    }
+  for (int j : inferJointRoles(motion.skeleton).fingerJoints()) {
+    const JointChannels& channels = motion.skeleton.channels[std::size_t(j)];
+    for (int c = 0; c < channels.count; ++c)
+      if (channels.types[std::size_t(c)] == ChannelType::Zrotation)
+        motion.frame(kFrame)[channels.first + std::size_t(c)] += curlDegrees;
+  }
   return worldPose(motion, kFrame);
 }
 

@@ -85,7 +85,7 @@ TEST_CASE("the demo TCN synthesizes a range, and the second run comes from the c
 
   // Only the finger channels differ from the capture.
   const twh::Motion& captured = window.take()->motion;
-  const auto fingers = twh::findTwhFingerJoints(captured.skeleton);
+  const std::vector<int> fingers = twh::inferJointRoles(captured.skeleton).fingerJoints();
   std::size_t changed = 0;
   std::size_t changedOutsideFingers = 0;
   for (std::size_t f = 0; f < result->range.count; ++f) {
@@ -95,10 +95,7 @@ TEST_CASE("the demo TCN synthesizes a range, and the second run comes from the c
       if (a[c] != b[c]) ++changed;
   }
   for (std::size_t j = 0; j < captured.skeleton.jointCount(); ++j) {
-    const bool finger = std::count(fingers.left.begin(), fingers.left.end(), int(j)) +
-                            std::count(fingers.right.begin(), fingers.right.end(), int(j)) >
-                        0;
-    if (finger) continue;
+    if (std::count(fingers.begin(), fingers.end(), int(j)) > 0) continue;
     const auto& joint = captured.skeleton.channels[j];
     for (std::size_t f = 0; f < result->range.count; ++f)
       for (std::size_t c = joint.first; c < joint.first + joint.count; ++c)
