@@ -2,6 +2,7 @@
 #include "app/ml/MlCommands.h"
 #include "core/features/ExtractFeatures.h"
 #include "core/models/FingerModel.h"
+#include "core/models/Synthesize.h"
 #include "core/synthesis/FingerEncoding.h"
 #include "core/synthesis/Normalisation.h"
 #include "core/synthesis/TakeFrames.h"
@@ -23,6 +24,9 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 /// A generated demo take (TWH skeleton at 90 fps and its voice) through the model pipeline:
 /// normalised inputs and outputs at 10 fps, each normalised over the take itself.
 struct BenchTake {
+  Motion motion;
+  SynthesisLayout layout;
+  DistalAxes axes;
   std::size_t frames = 0;
   std::size_t inputDim = 0, outputDim = 0;
   std::vector<float> inputs;  ///< frames * inputDim
@@ -42,7 +46,13 @@ Result<BenchTake> benchTake(double seconds) {
   TakeFrames frames = extractTakeFrames(demo.motion, *layout, &audio10);
   DistalAxisEstimator axes(*layout);
   axes.add(frames);
-  BenchTake take{frames.frames, layout->inputDim(), layout->outputDim(), std::move(frames.inputs),
+  BenchTake take{demo.motion,
+                 *layout,
+                 axes.axes(),
+                 frames.frames,
+                 layout->inputDim(),
+                 layout->outputDim(),
+                 std::move(frames.inputs),
                  encodeOutputs(frames, *layout, axes.axes())};
   for (auto [values, dim] :
        {std::pair{&take.inputs, take.inputDim}, {&take.outputs, take.outputDim}}) {
@@ -73,6 +83,34 @@ TrainBatch trainBatch(const BenchTake& take, const FingerModel& model) {
   return batch;
 }
 
+/// Seconds of synthesizeFingers on `take` (the whole path: pipeline, model, writing back).
+double synthesisSeconds(FingerSynthesizer& synthesizer, const Motion& take) {
+  const auto start = std::chrono::steady_clock::now();
+  auto result = synthesizeFingers(synthesizer, take, nullptr, 1, "bench take");
+  return result ? secondsSince(start) : -1.0;
+}
+
+/// synthesizeFingers with an untrained model on the demo take's own skeleton and on the
+/// same skeleton under other names, which goes through the retargeting (Retargeting.h).
+void benchRetargeting(const BenchTake& take, Preset preset) {
+  FingerSynthesizer synthesizer;
+  synthesizer.model = createFingerModel(
+      makeModelSpec(Architecture::Tcn, preset, take.inputDim, take.outputDim), 1);
+  synthesizer.skeleton = {take.motion.skeleton, take.layout};
+  synthesizer.axes = take.axes;
+  synthesizer.inputs = NormalisationBuilder(take.inputDim).build();
+  synthesizer.outputs = NormalisationBuilder(take.outputDim).build();
+  Motion renamed = take.motion;
+  for (std::string& name : renamed.skeleton.names)
+    name = "rig:" + name;
+  synthesisSeconds(synthesizer, take.motion); // warm-up
+  const double own = synthesisSeconds(synthesizer, take.motion);
+  const double retargeted = synthesisSeconds(synthesizer, renamed);
+  std::printf("tcn synthesizeFingers: model's skeleton %.2f s, renamed skeleton (retargeted) "
+              "%.2f s: %.2fx\n",
+              own, retargeted, retargeted / own);
+}
+
 } // namespace
 
 int runBenchSynth(const std::vector<std::string>& args) {
@@ -83,7 +121,9 @@ int runBenchSynth(const std::vector<std::string>& args) {
       "600: the TWH skeleton at 90 fps and its voice, through the model pipeline to 6,000\n"
       "frames at 10 fps), as times faster than real time, next to the matrix-multiply rate\n"
       "measured in the same run; then training throughput in frames per second (one warm-up\n"
-      "step, then --train-steps timed Adam steps on one batch of the take's windows).",
+      "step, then --train-steps timed Adam steps on one batch of the take's windows); last,\n"
+      "the whole synthesis path of the TCN on the take's own skeleton against the same\n"
+      "skeleton under other names, which is retargeted to the model's.",
       {{"seconds", "S", "take length, 20 to 7200 (default 600)"},
        {"preset", "P", "paper (default) or small"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
@@ -139,6 +179,7 @@ int runBenchSynth(const std::vector<std::string>& args) {
     std::fflush(stdout);
   }
   std::printf("synth x realtime (slowest model): %.1f\n", slowest);
+  benchRetargeting(*take, *preset);
   return 0;
 }
 

@@ -128,7 +128,8 @@ std::optional<std::string> readSkeleton(const Json& header, SynthesisSkeleton& o
     if (auto problem = readOffset(joint, offset)) return what + ": " + *problem;
     const auto role = parseRole(joint.value("role", ""));
     const auto side = parseSide(joint.value("side", ""));
-    const auto finger = parseFinger(joint.value("finger", ""));
+    const std::string fingerText = joint.value("finger", "");
+    const auto finger = fingerText.empty() ? FingerName::None : parseFinger(fingerText);
     const auto segment = wholeNumber(joint, "segment");
     if (!role || !side || !finger || !segment || *segment > 4)
       return what + ": unknown role, side, finger or segment";

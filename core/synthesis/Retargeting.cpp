@@ -12,9 +12,9 @@ namespace twh {
 
 namespace {
 
-constexpr JointRole kBodyRoles[] = {JointRole::Pelvis,   JointRole::Spine,    JointRole::Neck,
+constexpr JointRole kBodyRoles[] = {JointRole::Pelvis,   JointRole::Spine,   JointRole::Neck,
                                     JointRole::Head,     JointRole::Clavicle, JointRole::UpperArm,
-                                    JointRole::Forearm,  JointRole::Hand};
+                                    JointRole::Twist,    JointRole::Forearm, JointRole::Hand};
 constexpr BodySide kSides[] = {BodySide::Left, BodySide::Right};
 
 bool required(JointRole role) {

@@ -17,7 +17,8 @@
 // relative to the bind poses are the world rotations, and a joint takes its counterpart's
 // world rotation, its local one being inverse(parent world) * world. Joints are matched by
 // role: pelvis, head, and per side hand, forearm and upper arm one to one; the joints of a
-// spine, neck or clavicle chain spread evenly over the other skeleton's chain of that role;
+// spine, neck, clavicle or twist chain spread evenly over the other skeleton's joints of
+// that role;
 // fingers by finger and segment, aligned from the fingertip inwards. Joints without a
 // counterpart (twists, a fourth thumb segment) keep their bind rotation (identity).
 

@@ -1,5 +1,6 @@
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
+#include "core/motion/JointRoles.h"
 #include "tests/app/TwhProcess.h"
 
 #include <algorithm>
@@ -89,6 +90,41 @@ TEST_CASE("twh synth refuses a file that is not a model") {
   CHECK(run.status == 2);
   CHECK(run.err.find("not a TWH model file (bad magic)") != std::string::npos);
   CHECK(runTwh("train --data " + folder().string()).status == 2);
+}
+
+TEST_CASE("twh synth retargets a Mixamo take at 30 fps and refuses one without a left hand") {
+  const fs::path families = fs::path(TWH_TEST_DATA) / "bvh" / "families";
+  const fs::path model = fs::path(TWH_RESOURCE_DIR) / "models" / "tcn-small.twhm";
+  const fs::path out = folder() / "mixamo-synth.bvh";
+  const TwhRun synth = runTwh("synth --model " + model.string() + " --bvh " +
+                              (families / "mixamo.bvh").string() + " --out " + out.string());
+  INFO(synth.err);
+  REQUIRE(synth.status == 0);
+  auto before = twh::readBvh(families / "mixamo.bvh");
+  auto after = twh::readBvh(out);
+  REQUIRE(before.ok());
+  REQUIRE(after.ok());
+  const twh::Motion& a = before->motion;
+  const twh::Motion& b = after->motion;
+  REQUIRE(b.frameCount == a.frameCount);
+  CHECK(b.fps() == 30);
+  std::vector<bool> finger(a.skeleton.channelCount, false);
+  for (int joint : twh::inferJointRoles(a.skeleton).fingerJoints())
+    for (auto index : a.skeleton.sampling[std::size_t(joint)].rotationIndex)
+      finger[std::size_t(index)] = true;
+  std::size_t bodyChanged = 0, fingerChanged = 0;
+  for (std::size_t f = 0; f < a.frameCount; ++f)
+    for (std::size_t c = 0; c < finger.size(); ++c)
+      if (a.frame(f)[c] != b.frame(f)[c]) ++(finger[c] ? fingerChanged : bodyChanged);
+  CHECK(bodyChanged == 0);
+  CHECK(fingerChanged > 0);
+
+  const TwhRun refused = runTwh("synth --model " + model.string() + " --bvh " +
+                                (families / "no_left_hand.bvh").string() + " --out " +
+                                out.string());
+  CHECK(refused.status == 2);
+  CHECK(refused.err.find("the take's skeleton has no left hand (role hand, side left), which "
+                         "the model needs") != std::string::npos);
 }
 
 TEST_CASE("twh synth runs the demo LSTM and VRNN in segments as closely as --exact does") {
