@@ -71,6 +71,10 @@ int runSkeleton(const std::vector<std::string>& args) {
   }
   std::printf("\nfingers:  %zu left, %zu right\n", roles->fingerJointCount(kLeft),
               roles->fingerJointCount(kRight));
+  std::string lacks;
+  for (const std::string& part : roles->missingParts())
+    lacks += (lacks.empty() ? "" : ", ") + part;
+  std::printf("lacks:    %s\n", lacks.empty() ? "nothing of a whole body" : lacks.c_str());
   std::printf("up:       %g %g %g\nforward:  %.3f %.3f %.3f\n", roles->up.x, roles->up.y,
               roles->up.z, roles->forward.x, roles->forward.y, roles->forward.z);
   std::printf("unit:     %.4g file units per cm\nfloor:    %.4g (file units, from the %s)\n",

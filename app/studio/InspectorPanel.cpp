@@ -101,6 +101,9 @@ void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
                                    .arg(take_->fingers.jointCount)
                                    .arg(take_->fingers.rangeDegrees, 0, 'f', 1)
                              : tr("fixed pose (%1 finger joints)").arg(take_->fingers.jointCount));
+  std::string lacks;
+  for (const std::string& part : take_->roles.missingParts()) lacks += (lacks.empty() ? "" : ", ") + part;
+  if (!lacks.empty()) addFact(tr("Skeleton lacks"), QString::fromStdString(lacks));
   if (take_->audio) {
     addFact(tr("Audio"), QString::fromStdString(take_->files.wav->filename().string()));
     addFact(tr("Sample rate"), tr("%1 Hz, %2 channel(s) in file")

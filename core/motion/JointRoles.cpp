@@ -1004,6 +1004,19 @@ std::vector<int> SkeletonRoles::fingerJoints() const {
   return out;
 }
 
+std::vector<std::string> SkeletonRoles::missingParts() const {
+  std::vector<std::string> out;
+  if (pelvis < 0) out.push_back("pelvis");
+  if (head < 0) out.push_back("head");
+  for (std::size_t s : {kLeft, kRight}) {
+    const std::string side = s == kLeft ? "left " : "right ";
+    if (hands[s] < 0) out.push_back(side + "hand");
+    else if (fingers[s].empty()) out.push_back(side + "fingers");
+    if (feet[s].empty()) out.push_back(side + "foot");
+  }
+  return out;
+}
+
 double bindFloor(const Skeleton& skeleton, const glm::dvec3& up) {
   std::vector<glm::dvec3> position(skeleton.jointCount());
   double low = 1e300;

@@ -96,6 +96,9 @@ struct SkeletonRoles {
   /// Every finger joint of both hands, left hand first, each hand thumb..pinky, segments
   /// outwards: the order finger channels are listed in everywhere.
   std::vector<int> fingerJoints() const;
+  /// The parts of a whole body this skeleton lacks, in words ("head", "left hand", "right
+  /// foot", "fingers"...): what consumers report when they need one.
+  std::vector<std::string> missingParts() const;
 };
 
 /// Roles of every joint of `skeleton`, from its chains and bind pose, names settling what

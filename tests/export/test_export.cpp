@@ -38,7 +38,12 @@ ScratchFolder& scratch() {
 /// A 5-second demo take with its voice, and up to three other demo motions as models.
 ExportInput demoInput(std::size_t models = 0) {
   DemoTake take = generateDemoTake({.seconds = 5.0, .seed = 1});
-  ExportInput input{"take1_demo", std::move(take.motion), std::move(take.voice), {}, std::nullopt};
+  ExportInput input;
+  input.takeName = "take1_demo";
+  input.take = std::move(take.motion);
+  input.roles = inferJointRoles(input.take.skeleton);
+  input.floor = groundHeight(input.take, input.roles);
+  input.audio = std::move(take.voice);
   for (std::size_t m = 0; m < models; ++m)
     input.models.push_back(
         {"model " + std::to_string(m + 1), generateDemoMotion({.seconds = 5.0, .seed = 2 + m})});
