@@ -37,6 +37,7 @@ Result<Motion> synthesizeFingers(FingerSynthesizer& synthesizer, const Motion& t
   }
   auto mapping = mapSkeletons(model, take.skeleton, *roles, file);
   if (!mapping) return mapping.error();
+  restUnmatchedAtMean(*mapping, model.layout, synthesizer.inputs.mean);
   TakeFrames frames = retargetedFrames(take, model, *mapping, audio10);
   if (frames.frames == 0) return Error{file, 0, "the take has no frames"};
   const std::vector<glm::dquat> fingers = runModel(synthesizer, frames, seed);

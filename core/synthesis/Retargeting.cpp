@@ -50,6 +50,7 @@ Result<SkeletonMapping> mapSkeletons(const SynthesisSkeleton& model, const Skele
   };
   SkeletonMapping out;
   out.modelFromTake.assign(model.skeleton.jointCount(), -1);
+  out.unmatchedLocal.assign(model.skeleton.jointCount(), glm::dquat(1, 0, 0, 0));
   for (JointRole role : kBodyRoles)
     for (BodySide side : {BodySide::Center, BodySide::Left, BodySide::Right}) {
       const std::vector<int> to = jointsOf(modelRoles, role, side);
@@ -91,6 +92,17 @@ Result<SkeletonMapping> mapSkeletons(const SynthesisSkeleton& model, const Skele
   return out;
 }
 
+void restUnmatchedAtMean(SkeletonMapping& mapping, const SynthesisLayout& layout,
+                         std::span<const float> inputMean) {
+  for (std::size_t i = 0; i < layout.upperBody.size() && 4 * i + 3 < inputMean.size(); ++i) {
+    const auto joint = std::size_t(layout.upperBody[i]);
+    if (mapping.modelFromTake[joint] >= 0) continue;
+    const glm::dquat mean(inputMean[4 * i], inputMean[4 * i + 1], inputMean[4 * i + 2],
+                          inputMean[4 * i + 3]);
+    if (glm::length(mean) > 1e-6) mapping.unmatchedLocal[joint] = glm::normalize(mean);
+  }
+}
+
 namespace {
 
 /// Carries frame `f` of `take` to the model's skeleton: local transforms on the model's
@@ -110,7 +122,8 @@ public:
       const glm::dquat parentWorld =
           parent < 0 ? glm::dquat(1, 0, 0, 0) : worlds_[std::size_t(parent)];
       const int from = mapping_.modelFromTake[j];
-      worlds_[j] = from < 0 ? parentWorld : takeWorlds_[std::size_t(from)].rotation;
+      worlds_[j] = from < 0 ? parentWorld * mapping_.unmatchedLocal[j]
+                            : takeWorlds_[std::size_t(from)].rotation;
       locals[j] = Transform{glm::conjugate(parentWorld) * worlds_[j], target_.offsets[j]};
     }
   }

@@ -20,7 +20,9 @@
 // spine, neck, clavicle or twist chain spread evenly over the other skeleton's joints of
 // that role;
 // fingers by finger and segment, aligned from the fingertip inwards. Joints without a
-// counterpart (twists, a fourth thumb segment) keep their bind rotation (identity).
+// counterpart (twists, a fourth spine or thumb joint) take the local rotation the model saw
+// on average in training where that is known (restUnmatchedAtMean), else their bind
+// rotation (identity): an input the model never saw would throw its output off.
 
 namespace twh {
 
@@ -33,6 +35,8 @@ struct SkeletonMapping {
   /// model layout's finger joints it takes its rotation from (-1: none).
   std::vector<int> takeFingerFromModel;
   std::vector<int> takeFingers; ///< the take's finger joints, fingerJoints() order
+  /// Per joint of the model's skeleton, the local rotation it takes without a counterpart.
+  std::vector<glm::dquat> unmatchedLocal;
 };
 
 /// Maps a take's skeleton onto a model's. Refuses a take without a role the model needs (the
@@ -41,6 +45,13 @@ struct SkeletonMapping {
 /// the take).
 Result<SkeletonMapping> mapSkeletons(const SynthesisSkeleton& model, const Skeleton& take,
                                      const SkeletonRoles& takeRoles, const std::string& file);
+
+/// Gives the model's upper-body joints without a counterpart the mean of their training
+/// inputs (`inputMean`: the model's input normalisation, the layout's input order) as their
+/// local rotation, so that they read as the model expects and the joints below them keep
+/// their carried world rotations.
+void restUnmatchedAtMean(SkeletonMapping& mapping, const SynthesisLayout& layout,
+                         std::span<const float> inputMean);
 
 /// The model frames (10 fps) of a take carried over to the model's skeleton: the take
 /// resampled to 10 fps, each frame's world rotations carried to the model's joints (on the
