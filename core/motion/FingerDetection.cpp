@@ -4,31 +4,6 @@
 
 namespace twh {
 
-std::array<std::string, TwhFingerJoints::kPerHand> TwhFingerJoints::names(char side) {
-  static constexpr const char* kFingers[] = {"thumb0", "thumb1", "thumb2", "thumb3", "index1", "index2",
-                                             "index3", "middle1", "middle2", "middle3", "ring1", "ring2",
-                                             "ring3", "pinky1", "pinky2", "pinky3"};
-  std::array<std::string, kPerHand> out;
-  for (std::size_t i = 0; i < kPerHand; ++i) out[i] = std::string("b_") + side + "_" + kFingers[i];
-  return out;
-}
-
-bool TwhFingerJoints::complete() const {
-  auto found = [](int j) { return j >= 0; };
-  return std::all_of(left.begin(), left.end(), found) && std::all_of(right.begin(), right.end(), found);
-}
-
-TwhFingerJoints findTwhFingerJoints(const Skeleton& skeleton) {
-  TwhFingerJoints joints;
-  const auto left = TwhFingerJoints::names('l');
-  const auto right = TwhFingerJoints::names('r');
-  for (std::size_t i = 0; i < TwhFingerJoints::kPerHand; ++i) {
-    joints.left[i] = skeleton.find(left[i]);
-    joints.right[i] = skeleton.find(right[i]);
-  }
-  return joints;
-}
-
 FingerStatus detectFingers(const Motion& motion, const SkeletonRoles& roles) {
   FingerStatus status;
   const std::vector<int> joints = roles.fingerJoints();

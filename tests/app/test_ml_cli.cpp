@@ -70,11 +70,9 @@ TEST_CASE("twh train, model and synth work end to end on demo takes") {
   const twh::Motion& b = after->motion;
   REQUIRE(a.values.size() == b.values.size());
   std::vector<bool> finger(a.skeleton.channelCount, false);
-  const auto joints = twh::findTwhFingerJoints(a.skeleton);
-  for (const auto& hand : {joints.left, joints.right})
-    for (int j : hand)
-      for (auto index : a.skeleton.sampling[std::size_t(j)].rotationIndex)
-        finger[std::size_t(index)] = true;
+  for (int j : twh::inferJointRoles(a.skeleton).fingerJoints())
+    for (auto index : a.skeleton.sampling[std::size_t(j)].rotationIndex)
+      finger[std::size_t(index)] = true;
   std::size_t otherChanged = 0, fingerChanged = 0;
   for (std::size_t i = 0; i < a.values.size(); ++i)
     (finger[i % a.skeleton.channelCount] ? fingerChanged : otherChanged) +=

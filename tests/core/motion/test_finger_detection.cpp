@@ -28,17 +28,6 @@ Motion twoFrameTake(double fingerMotion) {
 
 } // namespace
 
-TEST_CASE("TWH finger joints are found by name though the hands list them differently") {
-  const Motion motion = twoFrameTake(0);
-  const TwhFingerJoints joints = findTwhFingerJoints(motion.skeleton);
-  REQUIRE(joints.complete());
-  CHECK(motion.skeleton.names[joints.right[0]] == "b_r_thumb0");
-  CHECK(motion.skeleton.names[joints.left[4]] == "b_l_index1");
-  // In the file the right hand lists index first and the left hand thumb first.
-  CHECK(joints.right[4] < joints.right[0]);
-  CHECK(joints.left[0] < joints.left[4]);
-}
-
 TEST_CASE("a take has fingers only when the finger joints move") {
   CHECK(detectFingers(twoFrameTake(25.0)).hasFingers());
   const FingerStatus still = detectFingers(twoFrameTake(0.0));
