@@ -157,7 +157,7 @@ TEST_CASE("a malformed BVH gives an error and leaves the window working", "[wind
   CHECK(window.lastError().contains("no such file"));
 }
 
-TEST_CASE("a take of another naming family shows its fingers and roles; a roles file reopens it",
+TEST_CASE("a take of another naming family shows its fingers and roles, which a roles file changes",
           "[window]") {
   test::studioApp();
   TempDir dir("roles");
@@ -171,21 +171,21 @@ TEST_CASE("a take of another naming family shows its fingers and roles; a roles 
   REQUIRE(waitForTake(window));
   CHECK(window.inspector().fact("Fingers").startsWith("captured (30 finger joints"));
   // Biovision's LeftShoulder is the upper arm: its collar comes before it.
-  CHECK(window.inspector().jointRole("LeftShoulder") == "upper_arm, left (from name)");
-  CHECK(window.inspector().jointRole("LeftFinger01") == "finger: thumb 2, left");
+  CHECK(window.inspector().jointRole("LeftShoulder").toStdString() == "upper_arm, left");
+  CHECK(window.inspector().jointRole("LeftFinger01").toStdString() == "finger: thumb 2, left");
   CHECK(window.take()->floor == Approx(0.0).margin(0.5));
 
   const auto roles = dir.path / "clip.roles.json";
   std::ofstream(roles) << R"({"joints": [{"name": "Chest2", "role": "neck"}]})";
   window.openRolesFile(QString::fromStdString(roles.string()));
   REQUIRE(processUntil([&] { return !window.jobs().isRunning(); }));
-  CHECK(window.inspector().jointRole("Chest2") == "neck (from file)");
+  CHECK(window.inspector().jointRole("Chest2").toStdString() == "neck (from file)");
 
   std::ofstream(roles, std::ios::trunc) << R"({"joints": [{"name": "Tail", "role": "other"}]})";
   window.openRolesFile(QString::fromStdString(roles.string()));
   REQUIRE(processUntil([&] { return !window.jobs().isRunning(); }));
   CHECK(window.lastError().contains("clip.roles.json:1: the skeleton has no joint \"Tail\""));
-  CHECK(window.inspector().jointRole("Chest2") == "neck (from file)"); // the take stays open
+  CHECK(window.inspector().jointRole("Chest2").toStdString() == "neck (from file)"); // the take stays open
 }
 
 TEST_CASE("a cancelled load leaves the window as it was", "[window]") {
