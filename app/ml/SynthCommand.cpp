@@ -13,7 +13,7 @@ namespace twh::cli {
 int runSynth(const std::vector<std::string>& args) {
   CommandLine cmd(
       "twh synth --model FILE --bvh TAKE.bvh [--wav TAKE.wav] --out OUT.bvh [--seed N] [--threads "
-      "N] [--exact]",
+      "N] [--exact] [--roles FILE]",
       "Replaces the finger rotations of a take by the model's synthesis (from the upper body\n"
       "and, with --wav, the voice) and writes the result; every other channel is copied\n"
       "exactly. The VRNN samples with --seed (same seed, same fingers). The LSTM and the\n"
@@ -26,7 +26,8 @@ int runSynth(const std::vector<std::string>& args) {
        {"out", "FILE", "BVH to write"},
        {"seed", "N", "VRNN sampling seed (default 1)"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
-       {"exact", "", "LSTM and VRNN: run frame after frame over the whole take"}});
+       {"exact", "", "LSTM and VRNN: run frame after frame over the whole take"},
+       {"roles", "FILE", "roles file for the take's skeleton (see twh skeleton); default TAKE.bvh.roles.json if there"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   for (const char* required : {"model", "bvh", "out"})
@@ -52,7 +53,7 @@ int runSynth(const std::vector<std::string>& args) {
   }
   const auto started = std::chrono::steady_clock::now();
   auto result = synthesizeFingers(*synthesizer, take->motion, audio10 ? &*audio10 : nullptr, seed,
-                                  *cmd.value("bvh"));
+                                  *cmd.value("bvh"), cmd.value("roles").value_or(""));
   if (!result) return failUsage(result.error().text());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -66,7 +66,7 @@ Result<SynthesisResult> synthesizeRange(StudioModel& model, const LoadedTake& ta
   std::optional<FeatureTrack> audio;
   if (take.features) audio = audioOfRange(*take.features, take.motion, range);
   auto motion = synthesizeFingers(*model.synthesizer, captured, audio ? &*audio : nullptr,
-                                  kSynthesisSeed, file);
+                                  kSynthesisSeed, file, take.files.roles ? take.files.roles->string() : "");
   if (!motion) return motion.error();
   auto error = fingerAngleErrorDegrees(*motion, captured);
   if (!error) return error.error();

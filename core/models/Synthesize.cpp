@@ -23,9 +23,10 @@ std::vector<glm::dquat> runModel(FingerSynthesizer& synthesizer, TakeFrames& fra
 
 Result<Motion> synthesizeFingers(FingerSynthesizer& synthesizer, const Motion& take,
                                  const FeatureTrack* audio10, std::uint64_t seed,
-                                 const std::string& file) {
+                                 const std::string& file,
+                                 const std::string& rolesFile) {
   if (take.frameCount == 0) return Error{file, 0, "the take has no frames"};
-  auto roles = loadJointRoles(take.skeleton, file);
+  auto roles = loadJointRoles(take.skeleton, file, rolesFile);
   if (!roles) return roles.error();
   const SynthesisSkeleton& model = synthesizer.skeleton;
   if (auto own = makeSynthesisLayout(take.skeleton, *roles, file);
