@@ -11,7 +11,7 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
-# lld links in a fraction of the time of ld.bfd (build-stack.md).
+# lld links in a fraction of the time of ld.bfd (docs/reference/build-stack.md).
 add_link_options(-fuse-ld=lld)
 
 option(TWH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

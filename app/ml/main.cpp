@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
   }
   // Training frees and reallocates weight-sized tensors (gradients, Adam's temporaries) on
   // every step. glibc would serve them by mmap and hand them back to the kernel, so every
-  // new one page-faults in again (build-stack.md: ~35% of a VRNN step): serve every block
-  // from the heap, grow it 64 MB at a time and never trim it.
+  // new one page-faults in again (~35% of a VRNN step, docs/reference/build-stack.md):
+  // serve every block from the heap, grow it 64 MB at a time and never trim it.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TOP_PAD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

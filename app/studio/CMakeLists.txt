@@ -1,5 +1,6 @@
 # twh-studio: the Qt Widgets application. The panels live in a library so the tests can
-# drive them; AUTOMOC only here (build-stack.md: project-wide moc slows torch targets).
+# drive them; AUTOMOC only here (project-wide moc slows torch targets:
+# docs/reference/build-stack.md).
 # The annotation session (document, undo commands, sidecar autosave) needs no widgets, so a
 # headless helper process can run the same code.
 add_library(twh_annotation_session STATIC

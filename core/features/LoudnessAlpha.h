@@ -16,7 +16,7 @@ struct LoudnessAlphaValue {
 };
 
 /// Computes the eGeMAPS v02 Loudness and alphaRatio of single frames at one sample rate,
-/// as openSMILE 3.0.2 does (shared/specs/gemaps-loudness-alpha.md): symmetric Hamming
+/// as openSMILE 3.0.2 does (docs/reference/gemaps.md): symmetric Hamming
 /// window, unnormalised FFT power, 26 mel triangles over 20 Hz - min(8 kHz, rate / 2)
 /// floored at kBandFloor, equal-loudness weighting, power 0.33, mean; alphaRatio from the
 /// same power spectrum. Float arithmetic in openSMILE's order of operations. Every

@@ -125,7 +125,8 @@ std::unique_ptr<FingerModel> createFingerModel(const ModelSpec& spec, std::uint6
 
 /// Sets libtorch's intra-op threads and OpenBLAS's threads (when OpenBLAS is the BLAS) to
 /// `threads` (>= 1). OMP_WAIT_POLICY=PASSIVE must be in the environment before the process
-/// starts for two threads not to spin against OpenBLAS (build-stack.md); twh-ml sees to it.
+/// starts for two threads not to spin against OpenBLAS (docs/reference/build-stack.md);
+/// twh-ml sees to it.
 void setComputeThreads(int threads);
 
 /// The machine's measured single-precision matrix-multiply rate in GFLOP/s: the best of

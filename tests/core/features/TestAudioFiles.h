@@ -42,7 +42,7 @@ struct ReferenceTrack {
 };
 ReferenceTrack readReferenceCsv(const std::filesystem::path& file);
 
-/// The reference WAVs copied from shared/reference/gemaps.
+/// tests/data/gemaps: the reference WAVs with openSMILE's output (docs/reference/gemaps.md).
 std::filesystem::path gemapsDataDir();
 
 } // namespace twh::test

@@ -8,8 +8,8 @@ using namespace twh;
 
 namespace {
 
-// The agreement eGeMAPS users expect with openSMILE 3.0.2 (spec: 1e-3 relative Loudness,
-// 0.01 dB alphaRatio).
+// The agreement eGeMAPS users expect with openSMILE 3.0.2 (docs/reference/gemaps.md: 1e-3
+// relative Loudness, 0.01 dB alphaRatio).
 constexpr double kLoudnessRelative = 1e-3;
 constexpr double kAlphaDb = 0.01;
 
