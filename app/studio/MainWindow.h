@@ -66,7 +66,7 @@ public:
   /// Reopens the open take with the joint roles of a roles file (File > Joint Roles, or
   /// twh-studio --roles); a file that is refused leaves the take as it was, with the error.
   void openRolesFile(const QString& path);
-  /// The roles file the next take opened from a path uses (twh-studio --roles).
+  /// The roles file the next take opened uses (twh-studio --roles).
   void setPendingRoles(const QString& path) { pendingRoles_ = path; }
 
   std::shared_ptr<const LoadedTake> take() const { return take_; }

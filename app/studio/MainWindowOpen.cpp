@@ -140,7 +140,10 @@ void MainWindow::openRolesFile(const QString& path) {
   openTake(files);
 }
 
-void MainWindow::openTake(const TakeFiles& files) {
+void MainWindow::openTake(const TakeFiles& given) {
+  TakeFiles files = given;
+  if (!files.roles && !pendingRoles_.isEmpty())
+    files.roles = fs::path(std::exchange(pendingRoles_, QString()).toStdString());
   auto result = std::make_shared<Result<std::shared_ptr<const LoadedTake>>>(Error{});
   jobs_.start(
       tr("Opening %1").arg(QString::fromStdString(files.name)),
