@@ -1,5 +1,5 @@
 // libFuzzer harness for the BVH reader and the joint roles of what it reads: any bytes must
-// give a Motion or an Error, never a crash, a hang or a huge allocation. Run: scripts/fuzz SECONDS (see README).
+// give a Motion or an Error, never a crash, a hang or a huge allocation. Run: scripts/fuzz SECONDS (docs/architecture.md, Tests).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

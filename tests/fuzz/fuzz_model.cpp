@@ -1,7 +1,7 @@
 // libFuzzer harness for the model file reader (everything but binding the tensors to a
 // libtorch network, which clang 14 cannot compile): any bytes must give the contents or an
 // Error, never a crash, a hang or a huge allocation; accepted contents must encode to a file
-// that decodes to the same contents. Run: scripts/fuzz SECONDS model (see README).
+// that decodes to the same contents. Run: scripts/fuzz SECONDS model (docs/architecture.md, Tests).
 #include "core/models/ModelFileFormat.h"
 
 #include <cstddef>

@@ -3,7 +3,7 @@
 // a symbolic link, which may point at a parent), and after the first empty line the text of
 // every metadata.csv. The tree is built in a fresh temporary folder and scanned with the
 // default and with tight limits: never a crash, a hang or an endless walk.
-// Run: scripts/fuzz SECONDS scan (see README).
+// Run: scripts/fuzz SECONDS scan (docs/architecture.md, Tests).
 #include "core/takes/TakeScanner.h"
 
 #include <cstddef>

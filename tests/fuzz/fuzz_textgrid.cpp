@@ -1,6 +1,6 @@
 // libFuzzer harness for the Praat TextGrid reader: any bytes must give an import or an
 // Error, never a crash, a hang or a huge allocation; an accepted grid must write back to a
-// TextGrid that parses again. Run: scripts/fuzz SECONDS textgrid (see README).
+// TextGrid that parses again. Run: scripts/fuzz SECONDS textgrid (docs/architecture.md, Tests).
 #include "core/annotations/TextGridFormat.h"
 
 #include <cstddef>
