@@ -1,6 +1,7 @@
 // libFuzzer harness for the audio reader (libsndfile behind readAudio): any bytes must give
 // audio or an Error, never a crash, a hang or a huge allocation. The bytes are an in-memory
-// file opened by path, as readAudio takes one. Run: scripts/fuzz SECONDS audio (docs/architecture.md, Tests).
+// file opened by path, as readAudio takes one. Run: scripts/fuzz SECONDS audio
+// (docs/architecture.md, Tests).
 #include "FuzzFile.h"
 #include "core/audio/Audio.h"
 

@@ -1,5 +1,6 @@
 // libFuzzer harness for the ELAN EAF reader: any bytes must give an import or an Error,
-// never a crash, a hang or a huge allocation. Run: scripts/fuzz SECONDS eaf (docs/architecture.md, Tests).
+// never a crash, a hang or a huge allocation. Run: scripts/fuzz SECONDS eaf (docs/architecture.md,
+// Tests).
 #include "core/annotations/EafFormat.h"
 
 #include <cstddef>

@@ -1,6 +1,7 @@
 // libFuzzer harness for the annotation sidecar reader: any bytes must give a document or an
 // Error, never a crash, a hang or a huge allocation; an accepted document must write back
-// to JSON that parses to the same document. Run: scripts/fuzz SECONDS json (docs/architecture.md, Tests).
+// to JSON that parses to the same document. Run: scripts/fuzz SECONDS json (docs/architecture.md,
+// Tests).
 #include "core/annotations/AnnotationJson.h"
 
 #include <cstddef>

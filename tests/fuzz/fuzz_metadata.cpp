@@ -1,5 +1,6 @@
 // libFuzzer harness for the GENEA metadata.csv reader: any bytes must give finger flags or
-// an Error, never a crash or a hang. Run: scripts/fuzz SECONDS metadata (docs/architecture.md, Tests).
+// an Error, never a crash or a hang. Run: scripts/fuzz SECONDS metadata (docs/architecture.md,
+// Tests).
 #include "FuzzFile.h"
 #include "core/takes/GeneaMetadata.h"
 
