@@ -423,27 +423,24 @@ void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side,
   for (; i < path.size() && tree.coincident(path[i]); ++i)
     measured[i] = JointRole::Helper;
   const std::size_t upper = i;
-  auto pathFrom = [&](std::size_t from) {
-    std::vector<int> out;
-    double d = 0.0;
-    std::vector<double> along(path.size(), 0.0);
+  // The joint after `from` whose path distance from it is nearest `length` (coincident
+  // joints skipped), or -1.
+  auto nearestAlong = [&](std::size_t from, double length) {
+    int best = -1;
+    double d = 0.0, bestError = 0.0;
     for (std::size_t k = from + 1; k < path.size(); ++k) {
       d += tree.incoming[std::size_t(path[k])];
-      along[k] = d;
-      if (!tree.coincident(path[k])) out.push_back(int(k));
+      if (tree.coincident(path[k])) continue;
+      if (best < 0 || std::abs(d - length) < bestError) best = int(k), bestError = std::abs(d - length);
     }
-    return std::pair{out, along};
+    return best;
   };
   int knee = -1, ankle = -1;
   if (upper < path.size()) {
     measured[upper] = JointRole::UpperLeg;
-    auto [afterUpper, fromUpper] = pathFrom(upper);
-    knee = closest(afterUpper, 0.23 * tree.size, [&](int k) { return fromUpper[std::size_t(k)]; });
+    knee = nearestAlong(upper, 0.23 * tree.size);
   }
-  if (knee >= 0) {
-    auto [afterKnee, fromKnee] = pathFrom(std::size_t(knee));
-    ankle = closest(afterKnee, 0.23 * tree.size, [&](int k) { return fromKnee[std::size_t(k)]; });
-  }
+  if (knee >= 0) ankle = nearestAlong(std::size_t(knee), 0.23 * tree.size);
   for (std::size_t k = upper + 1; k < path.size(); ++k) {
     const int at = int(k);
     if (at == knee)
