@@ -2,22 +2,22 @@ add_executable(twh
   cli/main.cpp
   cli/CommandLine.cpp
   cli/BvhInput.cpp
-  cli/BenchCommand.cpp
-  cli/BenchBvhCommand.cpp
+  cli/bench/BenchCommand.cpp
+  cli/bench/BenchBvhCommand.cpp
   cli/DemoCommand.cpp
   cli/InfoCommand.cpp
   cli/SkeletonCommand.cpp
   cli/PoseCommand.cpp
   cli/ScanCommand.cpp
   cli/FeaturesCommand.cpp
-  cli/BenchFeaturesCommand.cpp
+  cli/bench/BenchFeaturesCommand.cpp
   cli/MlForward.cpp
   cli/AnnotationsCommand.cpp
   cli/GuiSession.cpp
   cli/RenderCommand.cpp
   cli/ExportCommand.cpp
-  cli/BenchExportCommand.cpp
-  cli/BenchRenderCommand.cpp
+  cli/bench/BenchExportCommand.cpp
+  cli/bench/BenchRenderCommand.cpp
 )
 target_link_libraries(twh PRIVATE twh_motion twh_audio twh_features twh_takes twh_annotations twh_render nlohmann_json::nlohmann_json assimp::assimp)
 target_link_libraries(twh PRIVATE twh_export)

@@ -4,64 +4,64 @@
 # The annotation session (document, undo commands, sidecar autosave) needs no widgets, so a
 # headless helper process can run the same code.
 add_library(twh_annotation_session STATIC
-  AnnotationCommands.cpp
-  AnnotationSession.cpp
-  AnnotationSession.h
+  annotations/AnnotationCommands.cpp
+  annotations/AnnotationSession.cpp
+  annotations/AnnotationSession.h
 )
 set_target_properties(twh_annotation_session PROPERTIES AUTOMOC ON)
 target_include_directories(twh_annotation_session PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twh_annotation_session PUBLIC twh_annotations Qt6::Gui PRIVATE twh_io)
 
 add_library(twh_studio STATIC
-  AboutText.cpp
-  AnnotationEditor.cpp
-  AnnotationPanel.cpp
-  AnnotationTrack.cpp
-  AudioClock.cpp
-  BackgroundJob.cpp
-  ClipExportDialog.cpp
-  ClipExportJob.cpp
-  FeatureCurveTrack.cpp
-  FingerErrorTrack.cpp
-  HeardTimeFilter.cpp
-  InspectorPanel.cpp
-  JointPicking.cpp
-  LoadedTake.cpp
-  MainWindow.cpp
-  MainWindowExport.cpp
-  MainWindowOpen.cpp
-  ModelOverlay.cpp
-  ModelsPanel.cpp
-  PlaybackStatus.cpp
-  ShortcutsDialog.cpp
-  StudioStyle.cpp
-  SynthesisJob.cpp
-  TakeBrowser.cpp
-  TakeSummary.cpp
-  TimeFormat.cpp
-  TimelineScale.cpp
-  TimelineTracks.cpp
-  TimelineView.cpp
-  TranscriptTrack.cpp
-  Transport.cpp
-  Viewport.cpp
-  WaveformPyramid.cpp
-  WaveformTrack.cpp
+  annotations/AnnotationEditor.cpp
+  annotations/AnnotationPanel.cpp
+  annotations/AnnotationTrack.cpp
+  export/ClipExportDialog.cpp
+  export/ClipExportJob.cpp
+  export/MainWindowExport.cpp
+  models/FingerErrorTrack.cpp
+  models/ModelsPanel.cpp
+  models/SynthesisJob.cpp
+  playback/AudioClock.cpp
+  playback/HeardTimeFilter.cpp
+  playback/PlaybackStatus.cpp
+  playback/Transport.cpp
+  take/BackgroundJob.cpp
+  take/InspectorPanel.cpp
+  take/LoadedTake.cpp
+  take/TakeBrowser.cpp
+  take/TakeSummary.cpp
+  timeline/FeatureCurveTrack.cpp
+  timeline/TimeFormat.cpp
+  timeline/TimelineScale.cpp
+  timeline/TimelineTracks.cpp
+  timeline/TimelineView.cpp
+  timeline/TranscriptTrack.cpp
+  timeline/WaveformPyramid.cpp
+  timeline/WaveformTrack.cpp
+  view/JointPicking.cpp
+  view/ModelOverlay.cpp
+  view/Viewport.cpp
+  window/AboutText.cpp
+  window/MainWindow.cpp
+  window/MainWindowOpen.cpp
+  window/ShortcutsDialog.cpp
+  window/StudioStyle.cpp
   # headers with Q_OBJECT, for AUTOMOC
-  AnnotationEditor.h
-  AnnotationPanel.h
-  BackgroundJob.h
-  ClipExportDialog.h
-  ClipExportJob.h
-  InspectorPanel.h
-  MainWindow.h
-  ModelsPanel.h
-  PlaybackStatus.h
-  ShortcutsDialog.h
-  TakeBrowser.h
-  TimelineView.h
-  Transport.h
-  Viewport.h
+  annotations/AnnotationEditor.h
+  annotations/AnnotationPanel.h
+  export/ClipExportDialog.h
+  export/ClipExportJob.h
+  models/ModelsPanel.h
+  playback/PlaybackStatus.h
+  playback/Transport.h
+  take/BackgroundJob.h
+  take/InspectorPanel.h
+  take/TakeBrowser.h
+  timeline/TimelineView.h
+  view/Viewport.h
+  window/MainWindow.h
+  window/ShortcutsDialog.h
 )
 set_target_properties(twh_studio PROPERTIES AUTOMOC ON)
 # The demo models the Models dock lists at start.
@@ -69,7 +69,7 @@ target_compile_definitions(twh_studio PRIVATE
   TWH_STUDIO_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models")
 # Versions for the About box (FFmpeg's is asked at run time).
 pkg_check_modules(TWH_STUDIO_AVUTIL REQUIRED IMPORTED_TARGET libavutil)
-set_source_files_properties(AboutText.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(window/AboutText.cpp PROPERTIES COMPILE_DEFINITIONS
   "TWH_TORCH_VERSION=\"${TWH_TORCH_VERSION}\";TWH_ASSIMP_VERSION=\"${assimp_VERSION}\"")
 target_include_directories(twh_studio PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twh_studio PUBLIC

@@ -1,8 +1,8 @@
 // twh-studio [TAKE|DIR ...] [--time S] [--compare] [--roles FILE] [--screenshot FILE.png]
 //            [--settings FILE.ini]
-#include "app/studio/MainWindow.h"
-#include "app/studio/ModelsPanel.h"
-#include "app/studio/StudioStyle.h"
+#include "app/studio/models/ModelsPanel.h"
+#include "app/studio/window/MainWindow.h"
+#include "app/studio/window/StudioStyle.h"
 #include "render/HeapRetention.h"
 
 #include <QApplication>

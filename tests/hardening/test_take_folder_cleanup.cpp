@@ -1,6 +1,6 @@
 // Opening a take's annotation sidecar in the studio removes what saves killed with SIGKILL
 // left in the take folder (removeStaleTemporaries), and leaves a running writer's file alone.
-#include "app/studio/AnnotationSession.h"
+#include "app/studio/annotations/AnnotationSession.h"
 
 #include <QCoreApplication>
 #include <catch2/catch.hpp>

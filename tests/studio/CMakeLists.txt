@@ -1,26 +1,27 @@
-# tests for app/studio. The window tests need a display: each runs under its own Xvfb.
+# tests for app/studio, in the same sub-folders. The window tests need a display: each runs
+# under its own Xvfb.
 twh_add_test(test_studio_logic
-  SOURCES test_waveform_pyramid.cpp test_timeline_scale.cpp test_transport.cpp
-    test_timeline_view.cpp test_heard_time_filter.cpp
+  SOURCES timeline/test_waveform_pyramid.cpp timeline/test_timeline_scale.cpp
+    playback/test_transport.cpp timeline/test_timeline_view.cpp playback/test_heard_time_filter.cpp
   LIBS twh_studio)
-twh_add_test(test_main_window XVFB SOURCES test_main_window.cpp LIBS twh_studio Qt6::Test)
-twh_add_test(test_models_panel XVFB SOURCES test_models_panel.cpp LIBS twh_studio Qt6::Test)
+twh_add_test(test_main_window XVFB SOURCES window/test_main_window.cpp LIBS twh_studio Qt6::Test)
+twh_add_test(test_models_panel XVFB SOURCES models/test_models_panel.cpp LIBS twh_studio Qt6::Test)
 # The annotation session without a display; the autosave test kills a helper process that
 # edits through the same session code.
-add_executable(annotation_autosave_child annotation_autosave_child.cpp)
+add_executable(annotation_autosave_child annotations/annotation_autosave_child.cpp)
 target_link_libraries(annotation_autosave_child PRIVATE twh_annotation_session)
-twh_add_test(test_annotation_session SOURCES test_annotation_session.cpp
+twh_add_test(test_annotation_session SOURCES annotations/test_annotation_session.cpp
   LIBS twh_annotation_session)
 add_dependencies(test_annotation_session annotation_autosave_child)
 target_compile_definitions(test_annotation_session PRIVATE
   TWH_AUTOSAVE_CHILD="$<TARGET_FILE:annotation_autosave_child>")
-twh_add_test(test_annotation_window XVFB SOURCES test_annotation_window.cpp
+twh_add_test(test_annotation_window XVFB SOURCES annotations/test_annotation_window.cpp
   LIBS twh_studio Qt6::Test)
 # Labels, hover and File > Export Clip under Xvfb; exported files are checked with ffprobe.
-twh_add_test(test_viewport_overlay XVFB SOURCES test_viewport_overlay.cpp
+twh_add_test(test_viewport_overlay XVFB SOURCES view/test_viewport_overlay.cpp
   LIBS twh_studio Qt6::Test)
-twh_add_test(test_export_clip XVFB SOURCES test_export_clip.cpp
+twh_add_test(test_export_clip XVFB SOURCES export/test_export_clip.cpp
   LIBS twh_studio Qt6::Test nlohmann_json::nlohmann_json)
 # The audio clock against a private PulseAudio server's null sink (scripts/install-deps
 # installs pulseaudio); no display needed.
-twh_add_test(test_audio_sync SOURCES test_audio_sync.cpp LIBS twh_studio)
+twh_add_test(test_audio_sync SOURCES playback/test_audio_sync.cpp LIBS twh_studio)

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/studio/MainWindow.h"
+#include "app/studio/window/MainWindow.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -1,0 +1,222 @@
+#include "app/studio/annotations/AnnotationCommands.h"
+
+#include <QObject>
+
+namespace twh::studio {
+
+namespace {
+
+constexpr int kReplaceIntervalId = 0x7477'6801;
+
+QString quoted(const std::string& text) {
+  return QStringLiteral("'%1'").arg(QString::fromStdString(text));
+}
+
+/// A command whose edit was already done when it was pushed: the stack's first redo()
+/// must not repeat it.
+class DoneCommand : public QUndoCommand {
+public:
+  explicit DoneCommand(const QString& text) { setText(text); }
+
+  void redo() final {
+    if (pushed_) apply();
+    pushed_ = true;
+  }
+  void undo() final { revert(); }
+
+protected:
+  /// Redoes the edit after an undo. The inverse of an accepted edit always passes the
+  /// document's checks, so neither can fail.
+  virtual void apply() = 0;
+  virtual void revert() = 0;
+
+private:
+  bool pushed_ = false;
+};
+
+class AddInterval : public DoneCommand {
+public:
+  AddInterval(AnnotationDocument& document, std::size_t tier, Interval interval, std::size_t index)
+      : DoneCommand(QObject::tr("Add interval on %1").arg(quoted(document.tier(tier).name))),
+        document_(document), tier_(tier), interval_(std::move(interval)), index_(index) {}
+
+private:
+  void apply() override { index_ = document_.addInterval(tier_, interval_).value(); }
+  void revert() override { (void)document_.removeInterval(tier_, index_); }
+
+  AnnotationDocument& document_;
+  std::size_t tier_;
+  Interval interval_;
+  std::size_t index_;
+};
+
+class RemoveInterval : public DoneCommand {
+public:
+  RemoveInterval(AnnotationDocument& document, std::size_t tier, Interval removed,
+                 std::size_t index)
+      : DoneCommand(QObject::tr("Delete interval on %1").arg(quoted(document.tier(tier).name))),
+        document_(document), tier_(tier), removed_(std::move(removed)), index_(index) {}
+
+private:
+  void apply() override { (void)document_.removeInterval(tier_, index_); }
+  void revert() override { index_ = document_.addInterval(tier_, removed_).value(); }
+
+  AnnotationDocument& document_;
+  std::size_t tier_;
+  Interval removed_;
+  std::size_t index_;
+};
+
+class ReplaceInterval : public DoneCommand {
+public:
+  ReplaceInterval(AnnotationDocument& document, std::size_t tier, std::size_t indexBefore,
+                  Interval before, std::size_t indexAfter, Interval after, int dragId)
+      : DoneCommand(QObject::tr("Edit interval on %1").arg(quoted(document.tier(tier).name))),
+        document_(document), tier_(tier), indexBefore_(indexBefore), before_(std::move(before)),
+        indexAfter_(indexAfter), after_(std::move(after)), dragId_(dragId) {}
+
+  int id() const override { return dragId_ >= 0 ? kReplaceIntervalId : -1; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* next = dynamic_cast<const ReplaceInterval*>(other);
+    if (!next || next->dragId_ != dragId_ || next->tier_ != tier_ ||
+        next->indexBefore_ != indexAfter_)
+      return false;
+    indexAfter_ = next->indexAfter_;
+    after_ = next->after_;
+    return true;
+  }
+
+private:
+  void apply() override {
+    indexAfter_ = document_.replaceInterval(tier_, indexBefore_, after_).value().index;
+  }
+  void revert() override {
+    indexBefore_ = document_.replaceInterval(tier_, indexAfter_, before_).value().index;
+  }
+
+  AnnotationDocument& document_;
+  std::size_t tier_;
+  std::size_t indexBefore_;
+  Interval before_;
+  std::size_t indexAfter_;
+  Interval after_;
+  int dragId_;
+};
+
+class AddTier : public DoneCommand {
+public:
+  AddTier(AnnotationDocument& document, Tier tier, std::size_t index)
+      : DoneCommand(QObject::tr("Add tier %1").arg(quoted(tier.name))), document_(document),
+        tier_(std::move(tier)), index_(index) {}
+
+private:
+  void apply() override { index_ = document_.addTier(tier_, index_).value(); }
+  void revert() override { (void)document_.removeTier(index_); }
+
+  AnnotationDocument& document_;
+  Tier tier_;
+  std::size_t index_;
+};
+
+class RemoveTier : public DoneCommand {
+public:
+  RemoveTier(AnnotationDocument& document, Tier removed, std::size_t index)
+      : DoneCommand(QObject::tr("Remove tier %1").arg(quoted(removed.name))), document_(document),
+        removed_(std::move(removed)), index_(index) {}
+
+private:
+  void apply() override { (void)document_.removeTier(index_); }
+  void revert() override { (void)document_.addTier(removed_, index_); }
+
+  AnnotationDocument& document_;
+  Tier removed_;
+  std::size_t index_;
+};
+
+class RenameTier : public DoneCommand {
+public:
+  RenameTier(AnnotationDocument& document, std::size_t index, std::string oldName,
+             std::string newName)
+      : DoneCommand(QObject::tr("Rename tier %1 to %2").arg(quoted(oldName), quoted(newName))),
+        document_(document), index_(index), oldName_(std::move(oldName)),
+        newName_(std::move(newName)) {}
+
+private:
+  void apply() override { (void)document_.renameTier(index_, newName_); }
+  void revert() override { (void)document_.renameTier(index_, oldName_); }
+
+  AnnotationDocument& document_;
+  std::size_t index_;
+  std::string oldName_;
+  std::string newName_;
+};
+
+class ReplaceDocument : public DoneCommand {
+public:
+  ReplaceDocument(AnnotationDocument& document, AnnotationDocument previous, const QString& text)
+      : DoneCommand(text), document_(document), other_(std::move(previous)) {}
+
+private:
+  void apply() override { std::swap(document_, other_); }
+  void revert() override { std::swap(document_, other_); }
+
+  AnnotationDocument& document_;
+  AnnotationDocument other_;
+};
+
+} // namespace
+
+Result<AnnotationCommand> addIntervalCommand(AnnotationDocument& document, std::size_t tier,
+                                             Interval interval) {
+  auto index = document.addInterval(tier, interval);
+  if (!index) return index.error();
+  return AnnotationCommand(
+      std::make_unique<AddInterval>(document, tier, std::move(interval), *index));
+}
+
+Result<AnnotationCommand> removeIntervalCommand(AnnotationDocument& document, std::size_t tier,
+                                                std::size_t index) {
+  auto removed = document.removeInterval(tier, index);
+  if (!removed) return removed.error();
+  return AnnotationCommand(
+      std::make_unique<RemoveInterval>(document, tier, std::move(*removed), index));
+}
+
+Result<AnnotationCommand> replaceIntervalCommand(AnnotationDocument& document, std::size_t tier,
+                                                 std::size_t index, Interval interval, int dragId) {
+  auto edit = document.replaceInterval(tier, index, interval);
+  if (!edit) return edit.error();
+  return AnnotationCommand(std::make_unique<ReplaceInterval>(
+      document, tier, index, std::move(edit->previous), edit->index, std::move(interval), dragId));
+}
+
+Result<AnnotationCommand> addTierCommand(AnnotationDocument& document, Tier tier,
+                                         std::size_t index) {
+  auto added = document.addTier(tier, index);
+  if (!added) return added.error();
+  // Store the tier as the document keeps it (intervals sorted), so a redo inserts the same.
+  Tier stored = document.tier(*added);
+  return AnnotationCommand(std::make_unique<AddTier>(document, std::move(stored), *added));
+}
+
+Result<AnnotationCommand> removeTierCommand(AnnotationDocument& document, std::size_t index) {
+  auto removed = document.removeTier(index);
+  if (!removed) return removed.error();
+  return AnnotationCommand(std::make_unique<RemoveTier>(document, std::move(*removed), index));
+}
+
+Result<AnnotationCommand> renameTierCommand(AnnotationDocument& document, std::size_t index,
+                                            std::string name) {
+  auto old = document.renameTier(index, name);
+  if (!old) return old.error();
+  return AnnotationCommand(
+      std::make_unique<RenameTier>(document, index, std::move(*old), std::move(name)));
+}
+
+AnnotationCommand replaceDocumentCommand(AnnotationDocument& document,
+                                         AnnotationDocument replacement, const QString& text) {
+  std::swap(document, replacement);
+  return std::make_unique<ReplaceDocument>(document, std::move(replacement), text);
+}
+
+} // namespace twh::studio

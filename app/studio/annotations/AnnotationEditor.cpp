@@ -1,0 +1,228 @@
+#include "app/studio/annotations/AnnotationEditor.h"
+
+#include "app/studio/annotations/AnnotationPanel.h"
+#include "app/studio/models/ModelsPanel.h"
+#include "app/studio/timeline/TimelineView.h"
+#include "app/studio/view/Viewport.h"
+#include "app/studio/window/MainWindow.h"
+#include "core/annotations/AnnotationJson.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <cmath>
+
+namespace twh::studio {
+
+namespace {
+
+/// The window's menu whose title is `title`, or a new one before the last (Help).
+QMenu* menuTitled(QMainWindow& window, const QString& title) {
+  const auto actions = window.menuBar()->actions();
+  for (QAction* action : actions)
+    if (action->menu() && action->text() == title) return action->menu();
+  auto* menu = new QMenu(title, &window);
+  window.menuBar()->insertMenu(actions.size() > 1 ? actions[1] : nullptr, menu);
+  return menu;
+}
+
+} // namespace
+
+QStringList labelsAt(const AnnotationDocument& document, std::int64_t timeMs) {
+  QStringList lines;
+  for (const Tier& tier : document.tiers()) {
+    const auto index = tier.intervalAt(timeMs);
+    if (!index) continue;
+    const std::string& label = tier.intervals[*index].label;
+    lines << QStringLiteral("%1: %2").arg(QString::fromStdString(tier.name),
+                                          label.empty() ? QObject::tr("(no label)")
+                                                        : QString::fromStdString(label));
+  }
+  return lines;
+}
+
+std::optional<std::string> askLabel(QWidget* parent, const Tier& tier, const Interval& interval) {
+  bool ok = false;
+  const QString title = QObject::tr("Label on %1").arg(QString::fromStdString(tier.name));
+  QString label;
+  if (tier.vocabulary) {
+    QStringList items{QString()};
+    for (const std::string& entry : tier.vocabulary->entries)
+      items << QString::fromStdString(entry);
+    const int current = int(items.indexOf(QString::fromStdString(interval.label)));
+    label = QInputDialog::getItem(parent, title, QObject::tr("Label:"), items, std::max(current, 0),
+                                  false, &ok);
+  } else {
+    label = QInputDialog::getText(parent, title, QObject::tr("Label:"), QLineEdit::Normal,
+                                  QString::fromStdString(interval.label), &ok);
+  }
+  if (!ok) return std::nullopt;
+  return label.toStdString();
+}
+
+AnnotationEditor::AnnotationEditor(MainWindow& window)
+    : QObject(&window), window_(window), panel_(new AnnotationPanel(session_, &window)),
+      dock_(new QDockWidget(tr("Annotations"), &window)) {
+  prompt_ = [this](const Tier& tier, const Interval& interval) {
+    return askLabel(&window_, tier, interval);
+  };
+  dock_->setObjectName(QStringLiteral("annotationsDock"));
+  dock_->setWidget(panel_);
+  window.addDockWidget(Qt::RightDockWidgetArea, dock_);
+
+  auto action = [this](const QString& text, const QKeySequence& key, auto slot) {
+    auto* a = new QAction(text, &window_);
+    if (!key.isEmpty()) a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    window_.addAction(a);
+    return a;
+  };
+  QAction* undo = session_.undoStack().createUndoAction(&window, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = session_.undoStack().createRedoAction(&window, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  window.addActions({undo, redo});
+  QAction* save = action(tr("&Save Annotations"), QKeySequence::Save, [this] { saveNow(); });
+  QAction* in = action(tr("Set &In at Playhead"), QKeySequence(Qt::Key_I),
+                       [this] { session_.setInPoint(playheadMs()); });
+  QAction* out = action(tr("Set &Out at Playhead"), QKeySequence(Qt::Key_O),
+                        [this] { session_.setOutPoint(playheadMs()); });
+  QAction* commit = action(tr("&Commit Interval"), QKeySequence(Qt::Key_Return),
+                           [this] { session_.commitInOut(); });
+  commit->setShortcuts({QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
+  QAction* remove =
+      action(tr("&Delete Interval"), QKeySequence::Delete, [this] { session_.deleteSelected(); });
+  QAction* importAction =
+      action(tr("&Import Annotations..."), {}, &AnnotationEditor::importAnnotations);
+  QAction* exportAction =
+      action(tr("&Export Annotations..."), {}, &AnnotationEditor::exportAnnotations);
+
+  QMenu* file = menuTitled(window, tr("&File"));
+  QAction* beforeQuit = file->actions().isEmpty() ? nullptr : file->actions().constLast();
+  for (QAction* a : {save, importAction, exportAction})
+    file->insertAction(beforeQuit, a);
+  file->insertSeparator(beforeQuit);
+  QMenu* edit = menuTitled(window, tr("&Edit"));
+  edit->addActions({undo, redo});
+  edit->addSeparator();
+  edit->addActions({in, out, commit, remove});
+  QMenu* view = menuTitled(window, tr("&View"));
+  view->addAction(dock_->toggleViewAction());
+
+  connect(&window, &MainWindow::takeOpened, this, &AnnotationEditor::takeOpened);
+  // Showing model results rebuilds the timeline's rows; put the tiers back after them.
+  connect(&window.models(), &ModelsPanel::resultsChanged, this, &AnnotationEditor::rebuildTracks);
+  connect(&session_, &AnnotationSession::changed, this, &AnnotationEditor::documentChanged);
+  connect(&session_, &AnnotationSession::changed, this, &AnnotationEditor::showLabelsAtPlayhead);
+  connect(&window.transport(), &Transport::timeChanged, this,
+          &AnnotationEditor::showLabelsAtPlayhead);
+  connect(&session_, &AnnotationSession::selectionChanged, &window.timeline(),
+          qOverload<>(&QWidget::update));
+  connect(&session_, &AnnotationSession::selectionChanged, this,
+          &AnnotationEditor::showCurrentTier);
+  connect(&session_, &AnnotationSession::refused, this,
+          [this](const QString& message) { window_.statusBar()->showMessage(message, 8000); });
+  connect(&session_, &AnnotationSession::saveFailed, this, [this](const QString& message) {
+    window_.statusBar()->showMessage(tr("Annotations not saved: %1").arg(message), 15000);
+  });
+}
+
+void AnnotationEditor::setLabelPrompt(LabelPrompt prompt) {
+  prompt_ = std::move(prompt);
+  rebuildTracks();
+}
+
+void AnnotationEditor::saveNow() {
+  auto saved = session_.save();
+  if (saved) window_.statusBar()->showMessage(tr("Annotations saved"), 3000);
+}
+
+std::int64_t AnnotationEditor::playheadMs() const {
+  return std::llround(window_.transport().time() * 1000.0);
+}
+
+void AnnotationEditor::takeOpened() {
+  const auto take = window_.take();
+  const QString message = session_.open(annotationSidecarPath(take->files.bvh));
+  rebuildTracks();
+  if (!message.isEmpty()) {
+    window_.statusBar()->showMessage(message, 20000);
+    QMessageBox::warning(&window_, tr("Annotations"), message);
+  }
+}
+
+void AnnotationEditor::rebuildTracks() {
+  TimelineView& timeline = window_.timeline();
+  timeline.removeTracks([](const TimelineTrack& track) {
+    return dynamic_cast<const AnnotationTrack*>(&track) != nullptr;
+  });
+  const double fps = window_.transport().fps();
+  for (std::size_t i = 0; i < session_.document().tiers().size(); ++i)
+    timeline.addTrack(std::make_unique<AnnotationTrack>(session_, i, fps, prompt_));
+}
+
+void AnnotationEditor::showLabelsAtPlayhead() {
+  window_.viewport().setAnnotationLabels(labelsAt(session_.document(), playheadMs()));
+}
+
+void AnnotationEditor::showCurrentTier() {
+  const auto tier = session_.currentTier();
+  if (!tier) return;
+  TimelineView& timeline = window_.timeline();
+  for (std::size_t i = 0; i < timeline.trackCount(); ++i) {
+    const auto* track = dynamic_cast<const AnnotationTrack*>(&timeline.track(i));
+    if (track && track->tierIndex() == *tier) timeline.ensureTrackVisible(i);
+  }
+}
+
+void AnnotationEditor::documentChanged() {
+  TimelineView& timeline = window_.timeline();
+  std::size_t tracks = 0;
+  for (std::size_t i = 0; i < timeline.trackCount(); ++i)
+    if (dynamic_cast<const AnnotationTrack*>(&timeline.track(i))) ++tracks;
+  if (tracks != session_.document().tiers().size()) rebuildTracks();
+  timeline.update();
+}
+
+void AnnotationEditor::importAnnotations() {
+  const QString path = QFileDialog::getOpenFileName(
+      &window_, tr("Import annotations"), {},
+      tr("Annotations (*.eaf *.TextGrid *.textgrid *.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  auto report = session_.importFrom(path.toStdString());
+  if (!report) {
+    QMessageBox::warning(&window_, tr("Import failed"),
+                         QString::fromStdString(report.error().text()));
+    return;
+  }
+  const auto& doc = session_.document();
+  QString text =
+      tr("Imported %1 tiers, %2 intervals.").arg(doc.tiers().size()).arg(doc.intervalCount());
+  if (!report->empty()) {
+    text += tr("\n\nNot carried over as it was:");
+    for (const std::string& line : *report)
+      text += QStringLiteral("\n- %1").arg(QString::fromStdString(line));
+  }
+  QMessageBox::information(&window_, tr("Import"), text);
+}
+
+void AnnotationEditor::exportAnnotations() {
+  const QString path =
+      QFileDialog::getSaveFileName(&window_, tr("Export annotations"), {},
+                                   tr("ELAN (*.eaf);;Praat TextGrid (*.TextGrid);;CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  const auto take = window_.take();
+  auto written = session_.exportTo(path.toStdString(), take ? take->files.wav : std::nullopt);
+  if (!written)
+    QMessageBox::warning(&window_, tr("Export failed"),
+                         QString::fromStdString(written.error().text()));
+  else
+    window_.statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+}
+
+} // namespace twh::studio

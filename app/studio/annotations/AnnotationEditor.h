@@ -1,0 +1,61 @@
+#pragma once
+
+#include "app/studio/annotations/AnnotationSession.h"
+#include "app/studio/annotations/AnnotationTrack.h"
+
+#include <QObject>
+#include <QStringList>
+
+class QAction;
+class QDockWidget;
+
+namespace twh::studio {
+
+class AnnotationPanel;
+class MainWindow;
+
+/// Puts annotation editing into the main window: a tier track on the timeline per tier,
+/// the annotations dock, Edit > Undo/Redo, Ctrl+S, the keyboard entry (I and O set the in
+/// and out points at the playhead, Enter commits, Delete removes the selected interval) and
+/// File > Import/Export Annotations. Opens `<take>.annotations.json` with each take and
+/// saves it on close; refusals and corrupt sidecars go to the status bar.
+class AnnotationEditor : public QObject {
+  Q_OBJECT
+
+public:
+  explicit AnnotationEditor(MainWindow& window);
+
+  AnnotationSession& session() { return session_; }
+  AnnotationPanel& panel() { return *panel_; }
+  QDockWidget& dock() { return *dock_; }
+  /// Replaces the label dialog (tests answer it without a dialog).
+  void setLabelPrompt(LabelPrompt prompt);
+  /// Writes the sidecar now (the window calls it when closing).
+  void saveNow();
+
+private:
+  void takeOpened();
+  void rebuildTracks();
+  void documentChanged();
+  /// Puts the labels under the playhead into the 3D view's corner.
+  void showLabelsAtPlayhead();
+  /// Scrolls the timeline to the current tier's row (a tier picked in the dock).
+  void showCurrentTier();
+  void importAnnotations();
+  void exportAnnotations();
+  std::int64_t playheadMs() const;
+
+  MainWindow& window_;
+  AnnotationSession session_;
+  AnnotationPanel* panel_;
+  QDockWidget* dock_;
+  LabelPrompt prompt_;
+};
+
+/// "tier: label" for each tier with an interval at `timeMs`, in tier order.
+QStringList labelsAt(const AnnotationDocument& document, std::int64_t timeMs);
+
+/// The default label prompt: a list of the vocabulary, or a line of text.
+std::optional<std::string> askLabel(QWidget* parent, const Tier& tier, const Interval& interval);
+
+} // namespace twh::studio

@@ -1,0 +1,93 @@
+#include "app/studio/annotations/AnnotationPanel.h"
+
+#include "app/studio/annotations/AnnotationSession.h"
+#include "core/annotations/TierTemplates.h"
+
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenu>
+#include <QPushButton>
+#include <QUndoView>
+#include <QVBoxLayout>
+
+namespace twh::studio {
+
+AnnotationPanel::AnnotationPanel(AnnotationSession& session, QWidget* parent)
+    : QWidget(parent), session_(session), tiers_(new QListWidget(this)),
+      rename_(new QPushButton(tr("Rename..."), this)), remove_(new QPushButton(tr("Remove"), this)),
+      history_(new QUndoView(&session.undoStack(), this)) {
+  auto* add = new QPushButton(tr("Add Tier"), this);
+  auto* templates = new QMenu(add);
+  for (const TierTemplate& tierTemplate : tierTemplates()) {
+    const QString id = QString::fromUtf8(tierTemplate.id.data(), qsizetype(tierTemplate.id.size()));
+    templates->addAction(id, this, [this, id] { addTierFromTemplate(id); });
+  }
+  templates->addSeparator();
+  templates->addAction(tr("Empty Tier"), this, [this] { addTierFromTemplate({}); });
+  add->setMenu(templates);
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(add);
+  buttons->addWidget(rename_);
+  buttons->addWidget(remove_);
+  history_->setEmptyLabel(tr("<no edits>"));
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(new QLabel(tr("Tiers"), this));
+  layout->addWidget(tiers_, 1);
+  layout->addLayout(buttons);
+  layout->addWidget(new QLabel(tr("History"), this));
+  layout->addWidget(history_, 1);
+
+  connect(tiers_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0 && session_.currentTier() != std::size_t(row))
+      session_.setCurrentTier(std::size_t(row));
+  });
+  connect(rename_, &QPushButton::clicked, this, &AnnotationPanel::renameCurrent);
+  connect(remove_, &QPushButton::clicked, this, [this] {
+    if (const auto tier = session_.currentTier()) session_.removeTier(*tier);
+  });
+  connect(&session_, &AnnotationSession::changed, this, &AnnotationPanel::refresh);
+  connect(&session_, &AnnotationSession::selectionChanged, this, &AnnotationPanel::refresh);
+  refresh();
+}
+
+void AnnotationPanel::addTierFromTemplate(const QString& id) {
+  Tier tier = id.isEmpty() ? Tier{tr("tier").toStdString(), {}, std::nullopt, {}}
+                           : tierFromTemplate(id.toStdString()).value_or(Tier{});
+  const std::string base = tier.name;
+  for (int n = 2; session_.document().findTier(tier.name); ++n)
+    tier.name = base + " " + std::to_string(n);
+  if (session_.addTier(std::move(tier)))
+    session_.setCurrentTier(session_.document().tiers().size() - 1);
+}
+
+void AnnotationPanel::renameCurrent() {
+  const auto tier = session_.currentTier();
+  if (!tier) return;
+  bool ok = false;
+  const QString name =
+      QInputDialog::getText(this, tr("Rename Tier"), tr("Name:"), QLineEdit::Normal,
+                            QString::fromStdString(session_.document().tier(*tier).name), &ok);
+  if (ok) session_.renameTier(*tier, name.trimmed().toStdString());
+}
+
+void AnnotationPanel::refresh() {
+  const auto& tiers = session_.document().tiers();
+  const QSignalBlocker blocker(tiers_);
+  tiers_->clear();
+  for (const Tier& tier : tiers) {
+    QString text = QStringLiteral("%1  (%2)")
+                       .arg(QString::fromStdString(tier.name))
+                       .arg(tier.intervals.size());
+    if (tier.vocabulary) text += tr(" - %1 labels").arg(tier.vocabulary->entries.size());
+    tiers_->addItem(text);
+  }
+  const auto current = session_.currentTier();
+  if (current) tiers_->setCurrentRow(int(*current));
+  rename_->setEnabled(current.has_value());
+  remove_->setEnabled(current.has_value());
+}
+
+} // namespace twh::studio

@@ -1,0 +1,168 @@
+#include "app/studio/annotations/AnnotationTrack.h"
+
+#include "app/studio/annotations/AnnotationSession.h"
+
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+
+namespace twh::studio {
+
+namespace {
+
+const QColor kTierColors[] = {{0x4f, 0x8f, 0xd8}, {0xd8, 0x7a, 0x4f}, {0x6a, 0xb8, 0x6a},
+                              {0xb0, 0x6a, 0xc8}, {0xc8, 0xb0, 0x4a}, {0x4a, 0xb8, 0xb0}};
+
+double secondsOf(std::int64_t ms) {
+  return double(ms) / 1000.0;
+}
+
+} // namespace
+
+AnnotationTrack::AnnotationTrack(AnnotationSession& session, std::size_t tier, double fps,
+                                 LabelPrompt prompt)
+    : session_(session), tier_(tier), fps_(fps > 0.0 ? fps : 90.0), prompt_(std::move(prompt)) {}
+
+const Tier& AnnotationTrack::tier() const {
+  return session_.document().tier(tier_);
+}
+
+QString AnnotationTrack::title() const {
+  return QString::fromStdString(tier().name);
+}
+
+QString AnnotationTrack::unit() const {
+  return QString::fromStdString(tier().participant);
+}
+
+std::int64_t AnnotationTrack::snapToFrame(double seconds) const {
+  const double frame = std::round(std::max(seconds, 0.0) * fps_);
+  return std::llround(frame * 1000.0 / fps_);
+}
+
+void AnnotationTrack::paintScale(QPainter& painter, const QRect& header) const {
+  if (session_.currentTier() != tier_) return;
+  painter.fillRect(QRect(header.right() - 3, header.top() + 2, 3, header.height() - 4),
+                   timelineColors::kPlayhead);
+}
+
+void AnnotationTrack::paint(QPainter& painter, const QRect& area,
+                            const TimelineScale& scale) const {
+  const QColor color = kTierColors[tier_ % std::size(kTierColors)];
+  const bool current = session_.currentTier() == tier_;
+  const auto selected = current ? session_.selectedInterval() : std::nullopt;
+  const double firstVisible = scale.startSeconds;
+  const double lastVisible = scale.timeAt(area.width());
+  const auto& intervals = tier().intervals;
+  auto first = std::lower_bound(
+      intervals.begin(), intervals.end(), firstVisible,
+      [](const Interval& interval, double t) { return secondsOf(interval.endMs) < t; });
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  for (auto it = first; it != intervals.end() && secondsOf(it->startMs) <= lastVisible; ++it) {
+    const double left = area.left() + scale.xOf(secondsOf(it->startMs));
+    const double right = area.left() + scale.xOf(secondsOf(it->endMs));
+    const QRectF box(left, area.top() + 3, std::max(1.0, right - left), area.height() - 6);
+    const bool isSelected = selected && std::size_t(it - intervals.begin()) == *selected;
+    painter.setPen(isSelected ? QPen(Qt::white, 1.5) : QPen(color.lighter(130), 1.0));
+    painter.setBrush(isSelected ? color.lighter(120) : color.darker(it->label.empty() ? 180 : 130));
+    painter.drawRoundedRect(box, 3, 3);
+    if (box.width() > 14) {
+      painter.setPen(timelineColors::kText);
+      const QString label =
+          it->label.empty() ? QStringLiteral("?") : QString::fromStdString(it->label);
+      painter.drawText(
+          box.adjusted(4, 0, -2, 0), Qt::AlignLeft | Qt::AlignVCenter,
+          painter.fontMetrics().elidedText(label, Qt::ElideRight, int(box.width()) - 6));
+    }
+  }
+  painter.setRenderHint(QPainter::Antialiasing, false);
+  if (drag_ == Drag::Create) {
+    const double left = area.left() + scale.xOf(secondsOf(std::min(pressMs_, currentMs_)));
+    const double right = area.left() + scale.xOf(secondsOf(std::max(pressMs_, currentMs_)));
+    painter.fillRect(QRectF(left, area.top() + 3, right - left, area.height() - 6),
+                     QColor(color.red(), color.green(), color.blue(), 0x80));
+  }
+  if (current) {
+    painter.setPen(QPen(timelineColors::kText, 1.0, Qt::DashLine));
+    for (const auto& point : {session_.inPoint(), session_.outPoint()})
+      if (point) {
+        const double x = area.left() + scale.xOf(secondsOf(*point));
+        painter.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+      }
+  }
+}
+
+bool AnnotationTrack::mousePress(double seconds, double pixelsPerSecond) {
+  if (tier_ >= session_.document().tiers().size()) return false;
+  session_.setCurrentTier(tier_);
+  const double grab = kEdgeGrabPixels / pixelsPerSecond;
+  const auto& intervals = tier().intervals;
+  pressMs_ = currentMs_ = snapToFrame(seconds);
+  dragId_ = session_.newDragId();
+  drag_ = Drag::Create;
+  for (std::size_t i = 0; i < intervals.size(); ++i) {
+    const double start = secondsOf(intervals[i].startMs);
+    const double end = secondsOf(intervals[i].endMs);
+    if (seconds < start - grab || seconds > end + grab) continue;
+    index_ = i;
+    original_ = intervals[i];
+    // A narrow interval keeps its middle third for moving.
+    const double edge = std::min(grab, (end - start) / 3.0);
+    if (std::abs(seconds - start) <= edge)
+      drag_ = Drag::ResizeStart;
+    else if (std::abs(seconds - end) <= edge)
+      drag_ = Drag::ResizeEnd;
+    else if (seconds >= start && seconds < end)
+      drag_ = Drag::Move;
+    else
+      continue;
+    session_.setSelectedInterval(i);
+    return true;
+  }
+  session_.setSelectedInterval(std::nullopt);
+  return true;
+}
+
+void AnnotationTrack::mouseDrag(double seconds) {
+  currentMs_ = snapToFrame(seconds);
+  if (drag_ == Drag::None || drag_ == Drag::Create) return;
+  Interval moved = original_;
+  if (drag_ == Drag::Move) {
+    const std::int64_t start = snapToFrame(secondsOf(original_.startMs + currentMs_ - pressMs_));
+    moved.startMs = start;
+    moved.endMs = start + original_.durationMs();
+  } else if (drag_ == Drag::ResizeStart) {
+    moved.startMs = currentMs_;
+  } else {
+    moved.endMs = currentMs_;
+  }
+  if (moved == tier().intervals.at(index_)) return;
+  session_.replaceInterval(tier_, index_, std::move(moved), dragId_);
+}
+
+void AnnotationTrack::mouseRelease(double seconds) {
+  mouseDrag(seconds);
+  const Drag finished = std::exchange(drag_, Drag::None);
+  if (finished != Drag::Create || currentMs_ == pressMs_) return;
+  Interval created{std::min(pressMs_, currentMs_), std::max(pressMs_, currentMs_), {}, {}};
+  const std::int64_t start = created.startMs;
+  if (!session_.addInterval(tier_, std::move(created))) return;
+  session_.setSelectedInterval(tier().intervalAt(start));
+}
+
+bool AnnotationTrack::mouseDoubleClick(double seconds) {
+  if (tier_ >= session_.document().tiers().size()) return false;
+  const auto index = tier().intervalAt(std::llround(seconds * 1000.0));
+  if (!index || !prompt_) return false;
+  session_.setCurrentTier(tier_);
+  session_.setSelectedInterval(index);
+  const Interval interval = tier().intervals[*index];
+  const auto label = prompt_(tier(), interval);
+  if (!label || *label == interval.label) return true;
+  Interval relabelled = interval;
+  relabelled.label = *label;
+  session_.replaceInterval(tier_, *index, std::move(relabelled));
+  return true;
+}
+
+} // namespace twh::studio

@@ -1,0 +1,62 @@
+#pragma once
+
+#include "app/studio/timeline/TimelineTrack.h"
+#include "core/annotations/Annotations.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace twh::studio {
+
+class AnnotationSession;
+
+/// Asks the user for an interval's label: a pick from the vocabulary when the tier has one,
+/// free text otherwise; nullopt when cancelled.
+using LabelPrompt = std::function<std::optional<std::string>(const Tier&, const Interval&)>;
+
+/// One annotation tier as a timeline row. Dragging on empty space creates an interval,
+/// dragging an edge resizes it and dragging its body moves it, every time snapped to the
+/// motion's frames; a click selects, a double click asks for the label. Each drag is one
+/// undo step; edits the document refuses (an overlap) leave the interval where it last was
+/// valid, with the reason from the session.
+class AnnotationTrack : public TimelineTrack {
+public:
+  /// Edges within this many pixels of the cursor are grabbed for resizing.
+  static constexpr double kEdgeGrabPixels = 5.0;
+
+  AnnotationTrack(AnnotationSession& session, std::size_t tier, double fps, LabelPrompt prompt);
+
+  std::size_t tierIndex() const { return tier_; }
+  QString title() const override;
+  QString unit() const override;
+  int preferredHeight() const override { return 34; }
+  void paintScale(QPainter& painter, const QRect& header) const override;
+  void paint(QPainter& painter, const QRect& area, const TimelineScale& scale) const override;
+
+  bool mousePress(double seconds, double pixelsPerSecond) override;
+  void mouseDrag(double seconds) override;
+  void mouseRelease(double seconds) override;
+  bool mouseDoubleClick(double seconds) override;
+
+  /// Milliseconds of the motion frame nearest `seconds`.
+  std::int64_t snapToFrame(double seconds) const;
+
+private:
+  enum class Drag { None, Create, Move, ResizeStart, ResizeEnd };
+
+  const Tier& tier() const;
+
+  AnnotationSession& session_;
+  std::size_t tier_;
+  double fps_;
+  LabelPrompt prompt_;
+  Drag drag_ = Drag::None;
+  std::size_t index_ = 0;      ///< the interval being moved or resized
+  Interval original_;          ///< that interval when the drag began
+  std::int64_t pressMs_ = 0;   ///< the snapped time of the press
+  std::int64_t currentMs_ = 0; ///< the snapped time under the cursor
+  int dragId_ = -1;
+};
+
+} // namespace twh::studio

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "app/studio/timeline/TimelineTrack.h"
+
+#include <vector>
+
+namespace twh::studio {
+
+class ModelsPanel;
+class TimelineView;
+
+/// A model's mean finger joint-angle error per second as bars from the range's start, on a
+/// degree axis from 0 to the largest error rounded up to a whole 5 degrees.
+class FingerErrorTrack final : public TimelineTrack {
+public:
+  FingerErrorTrack(QString model, double startSeconds, std::vector<double> errorPerSecond,
+                   QColor colour);
+
+  QString title() const override { return title_; }
+  QString unit() const override { return QStringLiteral("deg"); }
+  int preferredHeight() const override { return 44; }
+  void paintScale(QPainter& painter, const QRect& header) const override;
+  void paint(QPainter& painter, const QRect& area, const TimelineScale& scale) const override;
+
+  double axisMax() const { return axisMax_; }
+
+private:
+  QString title_;
+  double start_ = 0.0;
+  std::vector<double> errors_;
+  QColor colour_;
+  double axisMax_ = 5.0;
+};
+
+/// Adds a FingerErrorTrack for each model that has a result on the panel's current take.
+void addFingerErrorTracks(TimelineView& timeline, const ModelsPanel& models);
+
+} // namespace twh::studio

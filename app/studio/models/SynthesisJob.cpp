@@ -1,0 +1,115 @@
+#include "app/studio/models/SynthesisJob.h"
+
+#include "core/features/FeatureTrack.h"
+#include "core/models/Synthesize.h"
+#include "core/synthesis/FingerMetrics.h"
+#include "core/synthesis/SynthesisLayout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace twh::studio {
+
+namespace {
+constexpr std::uint64_t kSynthesisSeed = 1;
+
+// The 10 fps smoothed features of the range, starting with the range's first frame.
+FeatureTrack audioOfRange(const FeatureTrack& track100, const Motion& motion, FrameRange range) {
+  FeatureTrack audio = resampleTrack(track100, int(kModelFps));
+  const auto skip = std::min<std::size_t>(
+      audio.size(), std::size_t(std::lround(motion.frameTimeAt(range.first) * kModelFps)));
+  for (auto* column :
+       {&audio.loudness, &audio.alphaRatio, &audio.loudnessSma3, &audio.alphaRatioSma3})
+    column->erase(column->begin(), column->begin() + std::ptrdiff_t(skip));
+  return audio;
+}
+} // namespace
+
+Result<StudioModel> loadStudioModel(const std::filesystem::path& file) {
+  auto loaded = loadModelFile(file);
+  if (!loaded) return loaded.error();
+  StudioModel model;
+  model.name = file.stem().string();
+  model.file = file;
+  model.architecture = loaded->model->spec().architecture;
+  model.preset = loaded->model->spec().preset;
+  model.parameters = loaded->model->parameterCount();
+  model.synthesizer = std::make_shared<FingerSynthesizer>(std::move(loaded.value()));
+  return model;
+}
+
+FrameRange frameRangeOf(const Motion& motion, double startSeconds, double endSeconds) {
+  const double fps = motion.fps();
+  const double snapped = std::floor(std::max(0.0, startSeconds) * kModelFps) / kModelFps;
+  const auto first = std::min(motion.frameCount, std::size_t(std::lround(snapped * fps)));
+  const auto end = std::min(motion.frameCount, std::size_t(std::ceil(endSeconds * fps)));
+  return {first, end > first ? end - first : 0};
+}
+
+Motion sliceMotion(const Motion& motion, FrameRange range) {
+  Motion out;
+  out.skeleton = motion.skeleton;
+  out.frameTime = motion.frameTime;
+  const std::size_t first = std::min(range.first, motion.frameCount);
+  out.frameCount = std::min(range.count, motion.frameCount - first);
+  const std::size_t channels = motion.skeleton.channelCount;
+  const auto begin = motion.values.begin() + std::ptrdiff_t(first * channels);
+  out.values.assign(begin, begin + std::ptrdiff_t(out.frameCount * channels));
+  return out;
+}
+
+Result<SynthesisResult> synthesizeRange(StudioModel& model, const LoadedTake& take,
+                                        FrameRange range) {
+  const std::string file = take.files.bvh.string();
+  const Motion captured = sliceMotion(take.motion, range);
+  if (captured.frameCount == 0) return Error{file, 0, "the range to synthesize holds no frames"};
+  std::optional<FeatureTrack> audio;
+  if (take.features) audio = audioOfRange(*take.features, take.motion, range);
+  auto motion = synthesizeFingers(*model.synthesizer, captured, audio ? &*audio : nullptr,
+                                  kSynthesisSeed, file, take.files.roles ? take.files.roles->string() : "");
+  if (!motion) return motion.error();
+  auto error = fingerAngleErrorDegrees(*motion, captured);
+  if (!error) return error.error();
+
+  SynthesisResult result;
+  result.model = model.name;
+  result.range = {range.first, captured.frameCount};
+  result.errorDegrees = *error;
+  const auto perSecond = std::size_t(std::lround(captured.fps()));
+  for (std::size_t f = 0; f + perSecond <= captured.frameCount; f += perSecond) {
+    auto second = fingerAngleErrorDegrees(sliceMotion(*motion, {f, perSecond}),
+                                          sliceMotion(captured, {f, perSecond}));
+    if (!second) return second.error();
+    result.errorPerSecond.push_back(*second);
+  }
+  result.motion = std::make_shared<const Motion>(std::move(motion.value()));
+  return result;
+}
+
+std::optional<double> errorOver(const SynthesisResult& result, const Motion& captured,
+                                FrameRange range) {
+  const std::size_t first = std::max(range.first, result.range.first);
+  const std::size_t end =
+      std::min(range.first + range.count, result.range.first + result.range.count);
+  if (end <= first) return std::nullopt;
+  const FrameRange overlap{first, end - first};
+  auto error = fingerAngleErrorDegrees(
+      sliceMotion(*result.motion, {first - result.range.first, overlap.count}),
+      sliceMotion(captured, overlap));
+  if (!error) return std::nullopt;
+  return *error;
+}
+
+std::shared_ptr<const SynthesisResult> SynthesisCache::find(const std::filesystem::path& take,
+                                                            const std::filesystem::path& model,
+                                                            FrameRange range) const {
+  const auto it = entries_.find({take.string(), model.string(), range});
+  return it == entries_.end() ? nullptr : it->second;
+}
+
+void SynthesisCache::insert(const std::filesystem::path& take, const std::filesystem::path& model,
+                            std::shared_ptr<const SynthesisResult> result) {
+  entries_[{take.string(), model.string(), result->range}] = std::move(result);
+}
+
+} // namespace twh::studio

@@ -1,0 +1,116 @@
+#pragma once
+
+#include "app/studio/take/LoadedTake.h"
+#include "app/studio/view/ModelOverlay.h"
+#include "render/CameraPresets.h"
+#include "render/DyadPlacement.h"
+#include "render/FxaaPass.h"
+#include "render/Scene.h"
+#include "render/SceneRenderer.h"
+
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLWidget>
+#include <QPoint>
+#include <QStringList>
+#include <cstdint>
+#include <memory>
+
+namespace twh::studio {
+
+/// The 3D view: the take's character at the current frame, drawn by the render library's
+/// SceneRenderer. Left drag orbits, right or middle drag pans, the wheel zooms; presets
+/// frame the character (front, side, top, hands, follow). Hovering names the joint under the
+/// cursor (within a few pixels, of either participant) in a tooltip. Drawing follows the
+/// screen's device pixel ratio; labels are painted into the GL frame, so window grabs show
+/// them. GL objects are released when the widget's context goes away (a dock re-parented gets
+/// a new context) and made again on the next initializeGL. A failure to set up GL is shown in
+/// the view, never thrown.
+class Viewport : public QOpenGLWidget {
+  Q_OBJECT
+
+public:
+  explicit Viewport(QWidget* parent = nullptr);
+  ~Viewport() override;
+
+  /// Shows a take (null clears the view) and frames it with the current preset. A dyadic
+  /// take's partner is the second character, placed by render::placePair at frame 0; such a
+  /// take opens in the side view rather than the front one, where one person hides the other.
+  void setTake(std::shared_ptr<const LoadedTake> take);
+  const render::Camera& camera() const { return camera_; }
+  render::CameraPreset preset() const { return preset_; }
+  const render::Scene& scene() const { return scene_; }
+  /// Models' hands drawn as ghosts over the character (empty: none).
+  void setGhosts(std::vector<ModelMotion> ghosts);
+  /// Compare mode: one pane per motion in a 2x2 grid (at most four), each labelled, all
+  /// through the same camera at the same frame, framed for a pane on its one character (a
+  /// partner is left out of the framing); empty goes back to the single view, reframed.
+  void setComparePanes(std::vector<ModelMotion> panes);
+  const std::vector<ModelMotion>& comparePanes() const { return compare_; }
+  /// Lines shown in the view's top right corner (the annotation labels under the
+  /// playhead, one per tier); empty shows none.
+  void setAnnotationLabels(QStringList lines);
+  const QStringList& annotationLabels() const { return annotationLabels_; }
+  /// The joint under the mouse (empty: none), as last hovered, of either participant.
+  QString hoveredJoint() const { return hoveredJoint_; }
+  /// Whose joint that is: the index in scene().characters (1: the partner); -1 for none.
+  int hoveredCharacter() const { return hoveredCharacter_; }
+  /// "renderer, version" of the view's OpenGL context, empty before it is made.
+  QString glDescription() const { return glDescription_; }
+  /// The GL set-up error, empty when drawing works.
+  QString glError() const { return glError_; }
+
+signals:
+  /// The mouse moved onto another joint: its name, marked "(partner)" for the partner's
+  /// (empty: off every joint).
+  void hoveredJointChanged(const QString& label);
+
+public slots:
+  void setFrame(std::int64_t frame);
+  void setPreset(render::CameraPreset preset);
+  void setDrawMode(render::DrawMode mode);
+
+protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+private:
+  void releaseGL();
+  /// The current preset's camera for the view, or in compare mode for one pane.
+  render::Camera presetCamera() const;
+  /// The scenes of the panes at the current frame, one per pane.
+  std::vector<render::Scene> paneScenes() const;
+  /// Names the joint nearest widget point `at`, with a tooltip.
+  void hoverAt(QPoint at);
+  /// Poses the take's character and its partner's at `frame` (each clamped to its motion).
+  void poseCharacters(std::int64_t frame);
+  /// Draws the panes into drawn_ and from it into the widget's framebuffer.
+  void drawFrame(const std::vector<render::Scene>& scenes, const std::vector<render::Pane>& pixels,
+                 int w, int h);
+  /// The annotation labels in a box at the top right.
+  void paintAnnotationLabels(QPainter& painter) const;
+
+  std::shared_ptr<const LoadedTake> take_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  /// The frame is drawn here, then copied into the widget with its characters smoothed.
+  std::unique_ptr<QOpenGLFramebufferObject> drawn_;
+  std::unique_ptr<render::FxaaPass> fxaa_;
+  render::Scene scene_;
+  render::Camera camera_;
+  render::CameraPreset preset_ = render::CameraPreset::Front;
+  std::int64_t frame_ = 0;
+  render::DyadPlacement placement_;
+  std::vector<ModelMotion> ghosts_;
+  std::vector<ModelMotion> compare_;
+  QStringList annotationLabels_;
+  QString hoveredJoint_;
+  int hoveredCharacter_ = -1;
+  QPoint lastMouse_;
+  QString glError_;
+  QString glDescription_;
+};
+
+} // namespace twh::studio

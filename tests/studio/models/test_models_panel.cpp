@@ -1,0 +1,196 @@
+#include "tests/studio/StudioTestApp.h"
+#include "app/studio/models/FingerErrorTrack.h"
+#include "app/studio/models/ModelsPanel.h"
+#include "app/studio/timeline/TimelineView.h"
+#include "app/studio/view/Viewport.h"
+#include "app/studio/window/MainWindow.h"
+#include "core/motion/BvhReader.h"
+#include "core/motion/FingerDetection.h"
+
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <fstream>
+
+using namespace twh::studio;
+using twh::studio::test::environmentIn;
+using twh::studio::test::processUntil;
+using twh::studio::test::TempDir;
+
+namespace {
+
+void openDemo(MainWindow& window) {
+  window.show();
+  window.openDemoTake();
+  REQUIRE(processUntil([&] { return window.take() && !window.jobs().isRunning(); }, 120000));
+}
+
+// Runs the checked models and waits for the run to end; returns whether it was cancelled.
+bool synthesizeAndWait(ModelsPanel& models) {
+  QSignalSpy finished(&models, &ModelsPanel::synthesisFinished);
+  models.synthesize();
+  REQUIRE(processUntil([&] { return finished.count() > 0; }, 120000));
+  return finished.front().front().toBool();
+}
+
+void runOnly(ModelsPanel& models, std::size_t index) {
+  for (std::size_t i = 0; i < models.modelCount(); ++i)
+    models.setRun(i, i == index);
+}
+
+} // namespace
+
+TEST_CASE("the Models dock lists the three demo models", "[models]") {
+  test::studioApp();
+  TempDir dir("models-list");
+  MainWindow window(environmentIn(dir));
+  ModelsPanel& models = window.models();
+  REQUIRE(models.modelCount() == 3);
+  CHECK(models.model(0).name == "lstm-small");
+  CHECK(models.model(1).name == "tcn-small");
+  CHECK(models.model(2).name == "vrnn-small");
+  CHECK(models.model(1).architecture == twh::Architecture::Tcn);
+  CHECK(models.model(1).preset == twh::Preset::Small);
+  CHECK(models.model(1).parameters == 323976);
+
+  // A damaged file is refused with a message and not added.
+  const auto broken = dir.path / "broken.twhm";
+  std::ofstream(broken) << "TWHMODEL not really";
+  const auto added = models.addModelFile(broken);
+  REQUIRE_FALSE(added);
+  CHECK(added.error().text().find("broken.twhm") != std::string::npos);
+  CHECK(models.modelCount() == 3);
+}
+
+TEST_CASE("the demo TCN synthesizes a range, and the second run comes from the cache", "[models]") {
+  test::studioApp();
+  TempDir dir("models-tcn");
+  MainWindow window(environmentIn(dir));
+  openDemo(window);
+  ModelsPanel& models = window.models();
+  runOnly(models, 1);
+  models.setSelection(10.04, 14.0);
+
+  CHECK_FALSE(synthesizeAndWait(models));
+  CHECK(models.modelsRunLastTime() == 1);
+  const auto result = models.result(1);
+  REQUIRE(result);
+  CHECK_FALSE(models.result(0));
+  CHECK(result->range.first == 900); // snapped down to 10.0 s
+  CHECK(result->range.count == 360);
+  CHECK(result->errorPerSecond.size() == 4);
+  CHECK(result->errorDegrees > 0.1);
+  CHECK(result->errorDegrees < 20.0);
+
+  // Only the finger channels differ from the capture.
+  const twh::Motion& captured = window.take()->motion;
+  const std::vector<int> fingers = twh::inferJointRoles(captured.skeleton).fingerJoints();
+  std::size_t changed = 0;
+  std::size_t changedOutsideFingers = 0;
+  for (std::size_t f = 0; f < result->range.count; ++f) {
+    const auto a = result->motion->frame(f);
+    const auto b = captured.frame(result->range.first + f);
+    for (std::size_t c = 0; c < a.size(); ++c)
+      if (a[c] != b[c]) ++changed;
+  }
+  for (std::size_t j = 0; j < captured.skeleton.jointCount(); ++j) {
+    if (std::count(fingers.begin(), fingers.end(), int(j)) > 0) continue;
+    const auto& joint = captured.skeleton.channels[j];
+    for (std::size_t f = 0; f < result->range.count; ++f)
+      for (std::size_t c = joint.first; c < joint.first + joint.count; ++c)
+        if (result->motion->frame(f)[c] != captured.frame(result->range.first + f)[c])
+          ++changedOutsideFingers;
+  }
+  CHECK(changed > 0);
+  CHECK(changedOutsideFingers == 0);
+
+  // The view draws it as ghost hands, the timeline has its error track.
+  CHECK(window.viewport().comparePanes().empty());
+  REQUIRE(window.timeline().trackCount() == 4);
+  CHECK(window.timeline().track(3).title() == "Error tcn-small");
+  models.setOverlay(1, false);
+  CHECK(models.ghosts().empty());
+  models.setOverlay(1, true);
+  REQUIRE(models.ghosts().size() == 1);
+  CHECK(models.ghosts().front().firstFrame == 900);
+
+  CHECK_FALSE(synthesizeAndWait(models));
+  CHECK(models.modelsRunLastTime() == 0);
+  CHECK(models.result(1) == result);
+  CHECK(models.cachedResults() == 1);
+
+  const auto saved = dir.path / "tcn.bvh";
+  REQUIRE(models.saveResult(1, saved));
+  const auto reread = twh::readBvh(saved);
+  REQUIRE(reread);
+  CHECK(reread->motion.frameCount == 360);
+  CHECK_FALSE(models.saveResult(0, dir.path / "lstm.bvh"));
+}
+
+TEST_CASE("compare mode shows four labelled panes and the error table has numbers", "[models]") {
+  test::studioApp();
+  TempDir dir("models-compare");
+  MainWindow window(environmentIn(dir));
+  openDemo(window);
+  ModelsPanel& models = window.models();
+  models.setSelection(20.0, 23.0);
+  window.setCompareMode(true);
+  REQUIRE(window.viewport().comparePanes().size() == 4);
+  CHECK(window.viewport().comparePanes()[1].label.find("not synthesized") != std::string::npos);
+
+  for (std::size_t i = 0; i < models.modelCount(); ++i)
+    models.setRun(i, true);
+  CHECK_FALSE(synthesizeAndWait(models));
+  CHECK(models.modelsRunLastTime() == 3);
+  const auto& panes = window.viewport().comparePanes();
+  REQUIRE(panes.size() == 4);
+  CHECK(panes[0].label == "captured");
+  CHECK(panes[1].label.rfind("LSTM ", 0) == 0);
+  CHECK(panes[2].label.rfind("TCN ", 0) == 0);
+  CHECK(panes[3].label.rfind("VRNN ", 0) == 0);
+  for (const auto& pane : panes)
+    CHECK(pane.motion);
+
+  models.setSelection(21.0, 22.0);
+  const QTableWidget& table = models.errorTable();
+  REQUIRE(table.rowCount() == 3);
+  for (int row = 0; row < 3; ++row) {
+    bool rangeOk = false;
+    bool selectionOk = false;
+    const double range = table.item(row, 1)->text().toDouble(&rangeOk);
+    const double selection = table.item(row, 2)->text().toDouble(&selectionOk);
+    CHECK(rangeOk);
+    CHECK(selectionOk);
+    CHECK(range > 0.1);
+    CHECK(range < 20.0);
+    CHECK(selection > 0.0);
+    CHECK(selection ==
+          Approx(*errorOver(*models.result(std::size_t(row)), window.take()->motion, {1890, 90}))
+              .margin(0.005));
+  }
+  window.setCompareMode(false);
+  CHECK(window.viewport().comparePanes().empty());
+  CHECK(window.viewport().glError().isEmpty());
+}
+
+TEST_CASE("a cancelled synthesis keeps no result", "[models]") {
+  test::studioApp();
+  TempDir dir("models-cancel");
+  MainWindow window(environmentIn(dir));
+  openDemo(window);
+  ModelsPanel& models = window.models();
+  models.setSelection(5.0, 8.0);
+  QSignalSpy finished(&models, &ModelsPanel::synthesisFinished);
+  models.synthesizeAll();
+  REQUIRE(models.jobs().isRunning());
+  models.jobs().cancel();
+  REQUIRE(processUntil([&] { return finished.count() > 0; }));
+  CHECK(finished.front().front().toBool());
+  models.jobs().waitForFinished();
+  processUntil([] { return false; }, 200);
+  for (std::size_t i = 0; i < models.modelCount(); ++i)
+    CHECK_FALSE(models.result(i));
+  CHECK(models.cachedResults() == 0);
+  CHECK(window.timeline().trackCount() == 3);
+}
