@@ -32,8 +32,9 @@ struct BindPositions {
 BindPositions bindPositions(const Skeleton& skeleton);
 
 /// The frame of a body standing on `floor` (groundHeight of its take): facing along its
-/// feet (the roles' forward without feet), its unit from the bind pose's height. Y is up:
-/// the renderer's floor is horizontal.
+/// feet (the roles' forward without feet), its unit from the bind pose's height (the roles'
+/// unit, measured on the arm, without feet or a head). Y is up: the renderer's floor is
+/// horizontal.
 BodyFrame bodyFrame(const Skeleton& skeleton, const SkeletonRoles& roles, const BindPositions& bind,
                     double floor);
 

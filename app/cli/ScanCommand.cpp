@@ -29,7 +29,10 @@ std::map<std::string, long> readFingerJoints(TakeScan& scan) {
       if (participant.fingers != FingerCapture::Unknown) continue;
       auto skeleton = readBvhSkeleton(participant.bvh);
       if (!skeleton) continue;
-      const std::size_t joints = inferJointRoles(*skeleton).fingerJoints().size();
+      // The roles file beside the take where it reads; inference alone where it does not.
+      auto roles = loadJointRoles(*skeleton, participant.bvh.string());
+      const std::size_t joints =
+          (roles ? *roles : inferJointRoles(*skeleton)).fingerJoints().size();
       out[participant.bvh.string()] = long(joints);
       if (joints == 0) participant.fingers = FingerCapture::Excluded;
     }

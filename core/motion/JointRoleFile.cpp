@@ -147,6 +147,19 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
       if (!parsed) return fail("expected \"side\": left, right or center");
       info.side = *parsed;
     }
+    const bool centred = info.role == JointRole::Pelvis || info.role == JointRole::Head;
+    const bool limb = info.role == JointRole::Clavicle || info.role == JointRole::UpperArm ||
+                      info.role == JointRole::Forearm || info.role == JointRole::Hand ||
+                      info.role == JointRole::UpperLeg || info.role == JointRole::LowerLeg ||
+                      info.role == JointRole::Foot || info.role == JointRole::Toe;
+    if (centred && info.side != BodySide::Center)
+      return fail("a " + std::string(roleName(info.role)) + " has \"side\": center");
+    if (limb && info.side == BodySide::Center)
+      return fail("a " + std::string(roleName(info.role)) + " needs \"side\": left or right");
+    if (skeleton.parents[std::size_t(joint)] < 0 && !centred && info.role != JointRole::Other &&
+        info.role != JointRole::Helper && info.role != JointRole::Spine)
+      return fail("joint \"" + name->get<std::string>() + "\" is a root: it can be pelvis, head, spine, " +
+                  "helper or other, not " + std::string(roleName(info.role)));
     const auto finger = entry.find("finger");
     const auto segment = entry.find("segment");
     const bool hasFinger = finger != entry.end() && !finger->is_null();

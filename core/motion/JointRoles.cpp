@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <numeric>
 
 namespace twh {
 
@@ -391,8 +390,7 @@ void classifyArm(Builder& b, const std::vector<int>& path, const glm::dvec3& han
 /// Leg joints from the pelvis's child to the end: helpers at the hip, the upper leg, the
 /// knee a thigh's length (0.23 of the body) below it, the ankle a shin's length below the
 /// knee, then toes; names settle twists and which of two coincident joints is which.
-void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side,
-                 std::array<std::vector<int>, 2>& feet) {
+void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side) {
   const Tree& tree = b.tree;
   std::vector<JointRole> named;
   bool consistent = true;
@@ -456,12 +454,10 @@ void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side,
     const JointRole role = consistent ? named[k] : measured[k];
     b.set(path[k], role, side);
     b.at(path[k]).source = role == measured[k] ? RoleSource::Chain : RoleSource::Name;
-    if (role == JointRole::Foot || role == JointRole::Toe)
-      feet[side == BodySide::Left ? kLeft : kRight].push_back(path[k]);
   }
 }
 
-/// The joint of an arm branch that is the hand: the first one past the shoulder with two
+/// The joint of an arm branch that is the hand: the first one 0.15 of the body out with two
 /// or more multi-joint child chains, else the first far enough out with two or more
 /// children, else the end of the arm (before a tip marker); -1 for an arm that ends in a
 /// forearm. `path` gets the arm's joints before the hand.
@@ -771,6 +767,8 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
       const double along = glm::length(d) > 1e-9 ? glm::dot(glm::normalize(d), roles.up) : -1.0;
       if (along > bestUp) bestUp = along, neck = c;
     }
+    // A body without a head has no branch pointing up: its arms are not a neck.
+    if (bestUp < 0.5) neck = -1;
     std::vector<int> others;
     for (int c : candidates)
       if (c != neck && tree.branch(c) >= kMajor * tree.size) others.push_back(c);
@@ -893,7 +891,7 @@ SkeletonRoles inferJointRoles(const Skeleton& skeleton) {
                       ? BodySide::Left
                       : BodySide::Right;
   for (std::size_t l = 0; l < legs.size(); ++l)
-    classifyLeg(b, tree.longestPath(legs[l]), legSides[l], roles.feet);
+    classifyLeg(b, tree.longestPath(legs[l]), legSides[l]);
   b.sideBranches(pelvis, {}, BodySide::Center);
 
   // Size along the up axis, as tall as an adult.
@@ -948,7 +946,7 @@ void SkeletonRoles::index(const Skeleton& skeleton) {
     if (info.role == JointRole::Foot || info.role == JointRole::Toe) feet[s].push_back(int(j));
   }
   auto role = [&](int j) { return joints[std::size_t(j)].role; };
-  // The spine chain: from the head (or the highest trunk joint) down to the pelvis.
+  // The spine chain: from the head (or the last spine or neck joint) down to the pelvis.
   int top = head;
   if (top < 0)
     for (std::size_t j = 0; j < joints.size(); ++j)

@@ -97,7 +97,7 @@ struct SkeletonRoles {
   /// outwards: the order finger channels are listed in everywhere.
   std::vector<int> fingerJoints() const;
   /// The parts of a whole body this skeleton lacks, in words ("head", "left hand", "right
-  /// foot", "fingers"...): what consumers report when they need one.
+  /// foot", "left fingers"...): what consumers report when they need one.
   std::vector<std::string> missingParts() const;
 };
 

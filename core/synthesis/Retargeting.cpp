@@ -193,12 +193,14 @@ std::vector<glm::dquat> fingersToTake(std::span<const glm::dquat> modelFingers,
   for (std::size_t f = 0; f < frames; ++f) {
     for (std::size_t i = 0; i < modelCount; ++i) {
       const auto joint = std::size_t(layout.fingers[i]);
-      modelRelative[joint] = modelRelative[std::size_t(model.skeleton.parents[joint])] *
+      const int parent = model.skeleton.parents[joint];
+      modelRelative[joint] = (parent >= 0 ? modelRelative[std::size_t(parent)] : glm::dquat(1, 0, 0, 0)) *
                              modelFingers[f * modelCount + i];
     }
     for (std::size_t i = 0; i < takeCount; ++i) {
       const auto joint = std::size_t(mapping.takeFingers[i]);
-      const glm::dquat& parent = takeRelative[std::size_t(take.parents[joint])];
+      const int above = take.parents[joint];
+      const glm::dquat parent = above >= 0 ? takeRelative[std::size_t(above)] : glm::dquat(1, 0, 0, 0);
       const int from = mapping.takeFingerFromModel[i];
       takeRelative[joint] =
           from < 0 ? parent : modelRelative[std::size_t(layout.fingers[std::size_t(from)])];

@@ -56,9 +56,8 @@ using LoadProgress = std::function<bool(int percent, const std::string& stage)>;
 
 /// Reads the BVH, audio and transcript, extracts the features and builds the waveform
 /// pyramid, reporting each stage. Refuses a BVH readBvh refuses (with its message), a roles
-/// file loadJointRoles refuses, and a
-/// cancelled load (message "cancelled"); problems with the audio, the transcript or the
-/// partner's BVH become warnings.
+/// file loadJointRoles refuses, and a cancelled load (message "cancelled"); problems with the
+/// audio, the transcript or the partner's BVH become warnings.
 Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
                                                    const LoadProgress& progress);
 

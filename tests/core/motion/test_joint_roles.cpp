@@ -251,3 +251,36 @@ TEST_CASE("every malformed roles file is refused with its line and what was expe
   }
   CHECK(checked >= 16);
 }
+
+TEST_CASE("a body without a head keeps both arms") {
+  // Mixamo without its neck and head: no branch of the chest points up.
+  const Skeleton full = readFamily("mixamo").skeleton;
+  const int neck = full.find("mixamorig:Neck");
+  Skeleton headless;
+  std::vector<int> kept(full.jointCount(), -1);
+  std::uint32_t first = 0;
+  std::vector<char> dropped(full.jointCount(), 0);
+  for (std::size_t j = 0; j < full.jointCount(); ++j) {
+    const int parent = full.parents[j];
+    dropped[j] = int(j) == neck || (parent >= 0 && dropped[std::size_t(parent)]);
+    if (dropped[j]) continue;
+    kept[j] = int(headless.jointCount());
+    headless.names.push_back(full.names[j]);
+    headless.parents.push_back(parent < 0 ? -1 : kept[std::size_t(parent)]);
+    headless.offsets.push_back(full.offsets[j]);
+    JointChannels channels = full.channels[j];
+    channels.first = first;
+    first += channels.count;
+    headless.channels.push_back(channels);
+  }
+  for (const EndSite& site : full.endSites)
+    if (kept[std::size_t(site.parent)] >= 0) headless.endSites.push_back({kept[std::size_t(site.parent)], site.offset});
+  REQUIRE(headless.validate() == std::nullopt);
+  REQUIRE(headless.find("mixamorig:Head") < 0);
+  const SkeletonRoles roles = inferJointRoles(headless);
+  CHECK(roles.head == -1);
+  CHECK(roles.hands[kLeft] == headless.find("mixamorig:LeftHand"));
+  CHECK(roles.hands[kRight] == headless.find("mixamorig:RightHand"));
+  CHECK(roles.fingerJointCount(kLeft) == 15);
+  CHECK(roles.missingParts() == std::vector<std::string>{"head"});
+}
