@@ -11,7 +11,7 @@ add_executable(twh
   cli/ScanCommand.cpp
   cli/FeaturesCommand.cpp
   cli/bench/BenchFeaturesCommand.cpp
-  cli/MlForward.cpp
+  cli/ForwardToModelTools.cpp
   cli/AnnotationsCommand.cpp
   cli/GuiSession.cpp
   cli/RenderCommand.cpp

@@ -33,7 +33,7 @@ bool drawable(const SceneCharacter& character) {
 constexpr float kCoarseBelowPixels = 400.0f;
 
 CharacterMesh::Detail detailFor(const SceneCharacter& character, const Camera& camera,
-                                const Viewport& viewport) {
+                                const FramebufferRect& viewport) {
   const CharacterMesh& mesh = *character.mesh;
   const glm::vec3 hips(character.pose[std::size_t(mesh.landmarks().hips)].translation);
   const glm::vec3 eye = camera.position();
@@ -256,7 +256,7 @@ void SceneRenderer::drawFrame(std::span<const PaneDraw> panes) {
 }
 
 void SceneRenderer::drawPane(const Scene& scene, const PanePose& pose, const Camera& camera,
-                             const Viewport& viewport) {
+                             const FramebufferRect& viewport) {
   gl_->glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glScissor(viewport.x, viewport.y, viewport.width, viewport.height);
   gl_->glEnable(GL_SCISSOR_TEST);

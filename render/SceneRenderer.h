@@ -15,7 +15,7 @@ class QOpenGLExtraFunctions;
 namespace twh::render {
 
 /// A rectangle of the current framebuffer in OpenGL's convention (origin bottom left).
-struct Viewport {
+struct FramebufferRect {
   int x = 0;
   int y = 0;
   int width = 1;
@@ -26,7 +26,7 @@ struct Viewport {
 struct PaneDraw {
   const Scene* scene = nullptr;
   Camera camera;
-  Viewport viewport;
+  FramebufferRect viewport;
 };
 
 /// Draws scenes into whatever framebuffer is bound in the current OpenGL 3.3 core context
@@ -73,7 +73,7 @@ private:
   void drawShadow(const ShadowSquare& shadow, unsigned texture, const glm::mat4& viewProjection);
   /// Everything of the pane over its backdrop: shadow, characters, ghosts.
   void drawPane(const Scene& scene, const PanePose& pose, const Camera& camera,
-                const Viewport& viewport);
+                const FramebufferRect& viewport);
 
   QOpenGLExtraFunctions* gl_ = nullptr;
   std::unique_ptr<QOpenGLShaderProgram> surface_;

@@ -26,7 +26,7 @@ int runRender(const std::vector<std::string>& args);
 int runExport(const std::vector<std::string>& args);
 
 /// train, model and synth run in the sibling binary twh-ml (libtorch-linked): these
-/// forward to it (MlForward.cpp), as does forwardToMl for `twh bench synth`.
+/// forward to it (ForwardToModelTools.cpp), as does forwardToMl for `twh bench synth`.
 int runTrainForward(const std::vector<std::string>& args);
 int runModelForward(const std::vector<std::string>& args);
 int runSynthForward(const std::vector<std::string>& args);

@@ -61,7 +61,7 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
     out.mesh_ = mesh.value();
   }
   out.take_ = sampleClip(input.take, range);
-  for (const ModelMotion& model : input.models) {
+  for (const LabelledMotion& model : input.models) {
     out.models_.push_back(sampleClip(model.motion, range));
     out.modelLabels_.push_back(model.label);
   }

@@ -63,7 +63,7 @@ Result<ClipRange> validateExport(const ExportInput& input, const ExportSettings&
     return settingError("the overlay layout needs at least one model");
   if (settings.burnInAnnotations && !input.annotations)
     return settingError("the annotation burn-in needs the take's annotations");
-  for (const ModelMotion& model : input.models) {
+  for (const LabelledMotion& model : input.models) {
     if (model.motion.skeleton.names != take.skeleton.names)
       return Error{model.label, 0, "its joints differ from the take's"};
     if (model.motion.frameCount == 0) return Error{model.label, 0, "it has no frames"};

@@ -34,9 +34,9 @@ inline constexpr int kMinWidth = 640, kMinHeight = 360, kMaxWidth = 1920, kMaxHe
 /// At most this many models: the grid has three panes beside the captured take.
 inline constexpr std::size_t kMaxModels = 3;
 
-/// Another motion of the take's skeleton whose fingers a model synthesised (today a BVH;
-/// model files are for later), with the label the clip shows for it.
-struct ModelMotion {
+/// Another motion of the take's skeleton whose fingers a model synthesised, with the label
+/// the clip shows for it.
+struct LabelledMotion {
   std::string label;
   Motion motion;
 };
@@ -48,7 +48,7 @@ struct ExportInput {
   SkeletonRoles roles; ///< of take.skeleton
   double floor = 0.0;  ///< groundHeight of the take
   std::optional<Audio> audio; ///< the take's speech; none gives a silent clip
-  std::vector<ModelMotion> models;
+  std::vector<LabelledMotion> models;
   std::optional<AnnotationDocument> annotations; ///< the take's tiers, for the label burn-in
 };
 

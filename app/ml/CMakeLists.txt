@@ -3,12 +3,11 @@
 add_executable(twh-ml
   main.cpp
   BenchSynthCommand.cpp
-  CommonOptions.cpp
+  ComputeOptions.cpp
   EvalCommand.cpp
   LocalRanks.cpp
   ModelCommand.cpp
   SynthCommand.cpp
-  Threads.cpp
   TrainCommand.cpp
   ../cli/CommandLine.cpp
   ../cli/BvhInput.cpp

@@ -21,7 +21,7 @@ add_library(twh_studio STATIC
   export/MainWindowExport.cpp
   models/FingerErrorTrack.cpp
   models/ModelsPanel.cpp
-  models/SynthesisJob.cpp
+  models/ModelSynthesis.cpp
   playback/AudioClock.cpp
   playback/HeardTimeFilter.cpp
   playback/PlaybackStatus.cpp
@@ -34,14 +34,14 @@ add_library(twh_studio STATIC
   timeline/FeatureCurveTrack.cpp
   timeline/TimeFormat.cpp
   timeline/TimelineScale.cpp
-  timeline/TimelineTracks.cpp
+  timeline/TakeTracks.cpp
   timeline/TimelineView.cpp
   timeline/TranscriptTrack.cpp
   timeline/WaveformPyramid.cpp
   timeline/WaveformTrack.cpp
   view/JointPicking.cpp
   view/ModelOverlay.cpp
-  view/Viewport.cpp
+  view/SceneWidget.cpp
   window/AboutText.cpp
   window/MainWindow.cpp
   window/MainWindowOpen.cpp
@@ -59,7 +59,7 @@ add_library(twh_studio STATIC
   take/InspectorPanel.h
   take/TakeBrowser.h
   timeline/TimelineView.h
-  view/Viewport.h
+  view/SceneWidget.h
   window/MainWindow.h
   window/ShortcutsDialog.h
 )

@@ -3,7 +3,7 @@
 #include "app/studio/annotations/AnnotationPanel.h"
 #include "app/studio/models/ModelsPanel.h"
 #include "app/studio/timeline/TimelineView.h"
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
 #include "core/annotations/AnnotationJson.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/studio/models/SynthesisJob.h"
+#include "app/studio/models/ModelSynthesis.h"
 #include "app/studio/take/BackgroundJob.h"
 #include "app/studio/take/LoadedTake.h"
 #include "app/studio/view/ModelOverlay.h"

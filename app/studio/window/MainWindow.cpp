@@ -7,9 +7,9 @@
 #include "app/studio/playback/PlaybackStatus.h"
 #include "app/studio/take/InspectorPanel.h"
 #include "app/studio/take/TakeBrowser.h"
-#include "app/studio/timeline/TimelineTracks.h"
+#include "app/studio/timeline/TakeTracks.h"
 #include "app/studio/timeline/TimelineView.h"
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/AboutText.h"
 #include "app/studio/window/ShortcutsDialog.h"
 
@@ -44,7 +44,7 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
   setAcceptDrops(true);
   setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
 
-  viewport_ = new Viewport(this);
+  viewport_ = new SceneWidget(this);
   setCentralWidget(viewport_);
 
   createDocks();
@@ -97,7 +97,7 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
     exportProgress_->setValue(done);
   });
   connect(&clipExport_, &ClipExportJob::finished, this, &MainWindow::clipExportFinished);
-  connect(viewport_, &Viewport::hoveredJointChanged, this, [this](const QString& joint) {
+  connect(viewport_, &SceneWidget::hoveredJointChanged, this, [this](const QString& joint) {
     if (joint.isEmpty())
       statusBar()->clearMessage();
     else

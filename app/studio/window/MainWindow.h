@@ -30,7 +30,7 @@ class ModelsPanel;
 class PlaybackStatus;
 class TakeBrowser;
 class TimelineView;
-class Viewport;
+class SceneWidget;
 
 /// Where the main window keeps its preferences and which audio outputs it may use.
 struct StudioEnvironment {
@@ -74,7 +74,7 @@ public:
   TimelineView& timeline() { return *timeline_; }
   TakeBrowser& browser() { return *browser_; }
   InspectorPanel& inspector() { return *inspector_; }
-  Viewport& viewport() { return *viewport_; }
+  SceneWidget& viewport() { return *viewport_; }
   PlaybackStatus& playbackStatus() { return *status_; }
   /// Annotation tiers of the open take: the session with its undo stack and sidecar.
   AnnotationEditor& annotations() { return *annotations_; }
@@ -141,7 +141,7 @@ private:
   QPointer<QProgressDialog> exportProgress_;
   std::shared_ptr<const LoadedTake> take_;
 
-  Viewport* viewport_ = nullptr;
+  SceneWidget* viewport_ = nullptr;
   TimelineView* timeline_ = nullptr;
   TakeBrowser* browser_ = nullptr;
   InspectorPanel* inspector_ = nullptr;

@@ -2,7 +2,7 @@
 #include "tests/studio/StudioTestApp.h"
 #include "app/studio/export/ClipExportDialog.h"
 #include "app/studio/timeline/TimelineView.h"
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
 #include "core/takes/DemoTakeGenerator.h"
 

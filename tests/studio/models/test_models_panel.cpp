@@ -2,7 +2,7 @@
 #include "app/studio/models/FingerErrorTrack.h"
 #include "app/studio/models/ModelsPanel.h"
 #include "app/studio/timeline/TimelineView.h"
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"

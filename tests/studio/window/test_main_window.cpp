@@ -3,7 +3,7 @@
 #include "app/studio/take/InspectorPanel.h"
 #include "app/studio/take/TakeBrowser.h"
 #include "app/studio/timeline/TimelineView.h"
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/AboutText.h"
 #include "app/studio/window/MainWindow.h"
 #include "app/studio/window/ShortcutsDialog.h"

@@ -1,4 +1,4 @@
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 
 #include "app/studio/view/JointPicking.h"
 #include "core/motion/ForwardKinematics.h"
@@ -25,7 +25,7 @@ constexpr float kOrbitDegreesPerPixel = 0.4f;
 constexpr float kZoomPerNotch = 1.15f;
 } // namespace
 
-Viewport::Viewport(QWidget* parent)
+SceneWidget::SceneWidget(QWidget* parent)
     : QOpenGLWidget(parent), renderer_(std::make_unique<render::SceneRenderer>()),
       fxaa_(std::make_unique<render::FxaaPass>()) {
   // No multisampling: FXAA over the characters, as export, costs a fraction of it on a
@@ -40,13 +40,13 @@ Viewport::Viewport(QWidget* parent)
   setMouseTracking(true);
 }
 
-Viewport::~Viewport() {
+SceneWidget::~SceneWidget() {
   releaseGL();
   // The base class destroys the context after this object's members are gone.
   if (context()) disconnect(context(), nullptr, this, nullptr);
 }
 
-void Viewport::setTake(std::shared_ptr<const LoadedTake> take) {
+void SceneWidget::setTake(std::shared_ptr<const LoadedTake> take) {
   take_ = std::move(take);
   scene_.characters.clear();
   frame_ = 0;
@@ -80,7 +80,7 @@ void Viewport::setTake(std::shared_ptr<const LoadedTake> take) {
   update();
 }
 
-void Viewport::setFrame(std::int64_t frame) {
+void SceneWidget::setFrame(std::int64_t frame) {
   if (!take_ || scene_.characters.empty() || take_->motion.frameCount == 0) return;
   frame = std::clamp<std::int64_t>(frame, 0, std::int64_t(take_->motion.frameCount) - 1);
   if (frame == frame_) return;
@@ -89,7 +89,7 @@ void Viewport::setFrame(std::int64_t frame) {
   update();
 }
 
-void Viewport::poseCharacters(std::int64_t frame) {
+void SceneWidget::poseCharacters(std::int64_t frame) {
   frame_ = frame;
   if (scene_.characters.empty() || take_->motion.frameCount == 0) return;
   const Motion* motions[] = {&take_->motion, take_->partner ? &*take_->partner : nullptr};
@@ -103,12 +103,12 @@ void Viewport::poseCharacters(std::int64_t frame) {
   }
 }
 
-void Viewport::setGhosts(std::vector<ModelMotion> ghosts) {
+void SceneWidget::setGhosts(std::vector<ModelMotion> ghosts) {
   ghosts_ = std::move(ghosts);
   update();
 }
 
-void Viewport::setComparePanes(std::vector<ModelMotion> panes) {
+void SceneWidget::setComparePanes(std::vector<ModelMotion> panes) {
   if (panes.size() > 4) panes.resize(4);
   const bool reframe = panes.empty() != compare_.empty();
   compare_ = std::move(panes);
@@ -116,24 +116,24 @@ void Viewport::setComparePanes(std::vector<ModelMotion> panes) {
   update();
 }
 
-void Viewport::setAnnotationLabels(QStringList lines) {
+void SceneWidget::setAnnotationLabels(QStringList lines) {
   if (lines == annotationLabels_) return;
   annotationLabels_ = std::move(lines);
   update();
 }
 
-void Viewport::setPreset(render::CameraPreset preset) {
+void SceneWidget::setPreset(render::CameraPreset preset) {
   preset_ = preset;
   camera_ = presetCamera();
   update();
 }
 
-void Viewport::setDrawMode(render::DrawMode mode) {
+void SceneWidget::setDrawMode(render::DrawMode mode) {
   scene_.mode = mode;
   update();
 }
 
-render::Camera Viewport::presetCamera() const {
+render::Camera SceneWidget::presetCamera() const {
   if (compare_.empty())
     return render::presetCamera(preset_, scene_,
                                 float(std::max(width(), 1)) / float(std::max(height(), 1)));
@@ -146,8 +146,8 @@ render::Camera Viewport::presetCamera() const {
   return render::presetCamera(preset_, framed, float(pane.width) / float(pane.height));
 }
 
-void Viewport::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGL,
+void SceneWidget::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &SceneWidget::releaseGL,
           Qt::UniqueConnection);
   QOpenGLFunctions* gl = context()->functions();
   glDescription_ = QStringLiteral("%1, %2").arg(
@@ -158,7 +158,7 @@ void Viewport::initializeGL() {
   glError_ = ready ? QString() : QString::fromStdString(ready.error().text());
 }
 
-void Viewport::releaseGL() {
+void SceneWidget::releaseGL() {
   if (!renderer_->initialized()) return;
   makeCurrent();
   renderer_->release();
@@ -167,7 +167,7 @@ void Viewport::releaseGL() {
   doneCurrent();
 }
 
-void Viewport::drawFrame(const std::vector<render::Scene>& scenes,
+void SceneWidget::drawFrame(const std::vector<render::Scene>& scenes,
                          const std::vector<render::Pane>& pixels, int w, int h) {
   if (!drawn_ || drawn_->size() != QSize(w, h)) {
     QOpenGLFramebufferObjectFormat format;
@@ -198,7 +198,7 @@ void Viewport::drawFrame(const std::vector<render::Scene>& scenes,
   fxaa_->apply(drawn_->texture(), w, h, regions);
 }
 
-void Viewport::paintGL() {
+void SceneWidget::paintGL() {
   const qreal ratio = devicePixelRatioF();
   const int w = int(std::lround(width() * ratio));
   const int h = int(std::lround(height() * ratio));
@@ -230,7 +230,7 @@ void Viewport::paintGL() {
   paintAnnotationLabels(painter);
 }
 
-void Viewport::paintAnnotationLabels(QPainter& painter) const {
+void SceneWidget::paintAnnotationLabels(QPainter& painter) const {
   if (annotationLabels_.isEmpty()) return;
   QFont font = painter.font();
   font.setPixelSize(std::clamp(height() / 40, 12, 20));
@@ -251,7 +251,7 @@ void Viewport::paintAnnotationLabels(QPainter& painter) const {
         Qt::AlignLeft | Qt::AlignVCenter, annotationLabels_[i]);
 }
 
-std::vector<render::Scene> Viewport::paneScenes() const {
+std::vector<render::Scene> SceneWidget::paneScenes() const {
   std::vector<render::Scene> scenes;
   if (compare_.empty()) scenes.push_back(withGhosts(scene_, ghosts_, frame_));
   for (const ModelMotion& pane : compare_)
@@ -259,7 +259,7 @@ std::vector<render::Scene> Viewport::paneScenes() const {
   return scenes;
 }
 
-void Viewport::hoverAt(QPoint at) {
+void SceneWidget::hoverAt(QPoint at) {
   std::optional<SceneJoint> picked;
   const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
   const std::vector<render::Pane> panes = render::layoutPanes(layout, width(), height());
@@ -288,18 +288,18 @@ void Viewport::hoverAt(QPoint at) {
   emit hoveredJointChanged(label);
 }
 
-void Viewport::leaveEvent(QEvent*) {
+void SceneWidget::leaveEvent(QEvent*) {
   if (hoveredJoint_.isEmpty()) return;
   hoveredJoint_.clear();
   hoveredCharacter_ = -1;
   emit hoveredJointChanged({});
 }
 
-void Viewport::mousePressEvent(QMouseEvent* event) {
+void SceneWidget::mousePressEvent(QMouseEvent* event) {
   lastMouse_ = event->position().toPoint();
 }
 
-void Viewport::mouseMoveEvent(QMouseEvent* event) {
+void SceneWidget::mouseMoveEvent(QMouseEvent* event) {
   const QPoint now = event->position().toPoint();
   const QPoint delta = now - lastMouse_;
   lastMouse_ = now;
@@ -315,7 +315,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
   update();
 }
 
-void Viewport::wheelEvent(QWheelEvent* event) {
+void SceneWidget::wheelEvent(QWheelEvent* event) {
   camera_.zoom(std::pow(kZoomPerNotch, event->angleDelta().y() / 120.0f));
   update();
   event->accept();

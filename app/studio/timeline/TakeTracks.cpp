@@ -1,4 +1,4 @@
-#include "app/studio/timeline/TimelineTracks.h"
+#include "app/studio/timeline/TakeTracks.h"
 
 #include "app/studio/timeline/FeatureCurveTrack.h"
 #include "app/studio/timeline/TimelineView.h"

@@ -1,4 +1,4 @@
-#include "app/studio/models/SynthesisJob.h"
+#include "app/studio/models/ModelSynthesis.h"
 
 #include "core/features/FeatureTrack.h"
 #include "core/models/Synthesize.h"

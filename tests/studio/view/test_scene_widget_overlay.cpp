@@ -2,7 +2,7 @@
 #include "app/studio/annotations/AnnotationEditor.h"
 #include "app/studio/take/TakeBrowser.h"
 #include "app/studio/view/JointPicking.h"
-#include "app/studio/view/Viewport.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
 #include "core/annotations/TierTemplates.h"
 #include "core/takes/DemoTakeGenerator.h"
@@ -41,7 +41,7 @@ struct OpenDemo {
 // of the whole window shows them.
 int labelTextPixels(MainWindow& window) {
   const QImage grab = window.grab().toImage();
-  const Viewport& view = window.viewport();
+  const SceneWidget& view = window.viewport();
   const QPoint corner = view.mapTo(&window, QPoint(view.width(), 0));
   const QRect area(corner.x() - 360, corner.y(), 360, 90);
   int count = 0;
@@ -54,7 +54,7 @@ int labelTextPixels(MainWindow& window) {
   return count;
 }
 
-void moveMouse(Viewport& view, QPointF point) {
+void moveMouse(SceneWidget& view, QPointF point) {
   QMouseEvent move(QEvent::MouseMove, point, view.mapToGlobal(point), Qt::NoButton, Qt::NoButton,
                    Qt::NoModifier);
   QApplication::sendEvent(&view, &move);
@@ -66,7 +66,7 @@ std::size_t jointNamed(const std::vector<std::string>& names, const std::string&
 
 /// Hovers the head of `character` of the view's scene and checks that the joint named is that
 /// character's, on screen within the pick radius of the cursor.
-void checkHoverNamesHead(Viewport& view, std::size_t character,
+void checkHoverNamesHead(SceneWidget& view, std::size_t character,
                          const std::vector<std::string>& names) {
   const auto& pose = view.scene().characters.at(character).pose;
   const std::size_t head = jointNamed(names, "b_head");
@@ -124,7 +124,7 @@ TEST_CASE("hovering a joint in the 3D view names it", "[window][viewport]") {
   test::studioApp();
   OpenDemo demo("hover");
   MainWindow& window = demo.window;
-  Viewport& view = window.viewport();
+  SceneWidget& view = window.viewport();
   window.transport().seek(1.0);
   checkHoverNamesHead(view, 0, window.take()->motion.skeleton.names);
 
@@ -160,7 +160,7 @@ TEST_CASE("a dyadic take shows both participants facing each other", "[window][v
   REQUIRE(window.take()->partner);
   CHECK(window.take()->files.name == "take1 (deep101)");
 
-  Viewport& view = window.viewport();
+  SceneWidget& view = window.viewport();
   REQUIRE(view.scene().characters.size() == 2);
   CHECK(view.preset() == twh::render::CameraPreset::Side);
   auto hips = [&](std::size_t character) {
@@ -176,7 +176,7 @@ TEST_CASE("a dyadic take shows both participants facing each other", "[window][v
 
   // Hovering names the joints of both participants, the partner's marked as such.
   QString status;
-  QObject::connect(&view, &Viewport::hoveredJointChanged,
+  QObject::connect(&view, &SceneWidget::hoveredJointChanged,
                    [&](const QString& label) { status = label; });
   checkHoverNamesHead(view, 0, window.take()->motion.skeleton.names);
   CHECK_FALSE(status.contains("partner"));

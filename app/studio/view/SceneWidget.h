@@ -25,12 +25,12 @@ namespace twh::studio {
 /// them. GL objects are released when the widget's context goes away (a dock re-parented gets
 /// a new context) and made again on the next initializeGL. A failure to set up GL is shown in
 /// the view, never thrown.
-class Viewport : public QOpenGLWidget {
+class SceneWidget : public QOpenGLWidget {
   Q_OBJECT
 
 public:
-  explicit Viewport(QWidget* parent = nullptr);
-  ~Viewport() override;
+  explicit SceneWidget(QWidget* parent = nullptr);
+  ~SceneWidget() override;
 
   /// Shows a take (null clears the view) and frames it with the current preset. A dyadic
   /// take's partner is the second character, placed by render::placePair at frame 0; such a
