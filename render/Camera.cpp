@@ -21,7 +21,9 @@ glm::vec3 Camera::position() const {
 }
 
 glm::mat4 Camera::view() const {
-  return glm::lookAt(position(), target, glm::vec3(0, 1, 0));
+  const glm::mat4 level = glm::lookAt(position(), target, glm::vec3(0, 1, 0));
+  if (roll == 0.0f) return level;
+  return glm::rotate(glm::mat4(1.0f), glm::radians(roll), glm::vec3(0, 0, 1)) * level;
 }
 
 glm::mat4 Camera::projection(float aspect) const {
@@ -46,6 +48,13 @@ void Camera::pan(float right, float up) {
 
 void Camera::zoom(float factor) {
   if (factor > 0.0f) distance = std::max(distance / factor, 1e-3f);
+}
+
+Camera CameraAdjustment::appliedTo(Camera camera) const {
+  camera.orbit(yaw, pitch);
+  camera.zoom(zoom);
+  if (right != 0.0f || up != 0.0f) camera.pan(right, up);
+  return camera;
 }
 
 glm::vec3 Camera::project(glm::vec3 world, int width, int height) const {

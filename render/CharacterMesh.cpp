@@ -125,6 +125,7 @@ Landmarks findLandmarks(const SkeletonRoles& roles) {
     hand.push_back(roles.hands[side]);
     for (const auto& finger : roles.fingers[side])
       hand.insert(hand.end(), finger.begin(), finger.end());
+    landmarks.hands[side] = {roles.hands[side], roles.fingers[side]};
   }
   return landmarks;
 }

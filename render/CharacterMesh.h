@@ -39,12 +39,20 @@ struct ShadowCapsule {
   float radius = 1.0f;
 };
 
+/// One hand as the hand cameras see it: its wrist (-1: the skeleton has no such hand) and
+/// its fingers thumb..pinky, each from the knuckle outwards.
+struct HandLandmarks {
+  int wrist = -1;
+  std::vector<std::vector<int>> fingers;
+};
+
 /// Joints the cameras frame: the pelvis (or the first joint) and each hand with all its
 /// fingers (empty when the skeleton has no such hand), from the joints' roles.
 struct Landmarks {
   int hips = 0;
   std::vector<int> leftHand;
   std::vector<int> rightHand;
+  std::array<HandLandmarks, 2> hands; ///< by kLeft / kRight
 };
 
 /// The skinned body of a character model (an imported asset) bound to a skeleton, to be

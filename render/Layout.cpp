@@ -16,8 +16,12 @@ int paneCount(Layout layout) {
 }
 
 std::vector<Pane> layoutPanes(Layout layout, int width, int height, int gap) {
-  const int columns = layout == Layout::Single ? 1 : 2;
-  const int rows = layout == Layout::Grid ? 2 : 1;
+  return gridPanes(layout == Layout::Grid ? 2 : 1, layout == Layout::Single ? 1 : 2, width, height,
+                   gap);
+}
+
+std::vector<Pane> gridPanes(int rows, int columns, int width, int height, int gap) {
+  rows = std::max(rows, 1), columns = std::max(columns, 1);
   const int paneWidth = std::max(1, (width - gap * (columns - 1)) / columns);
   const int paneHeight = std::max(1, (height - gap * (rows - 1)) / rows);
   std::vector<Pane> panes;

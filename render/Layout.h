@@ -25,5 +25,7 @@ struct Pane {
 /// The panes of a width x height image, left to right then top to bottom, separated by
 /// `gap` pixels; every pane is at least 1x1.
 std::vector<Pane> layoutPanes(Layout layout, int width, int height, int gap = 2);
+/// `rows` x `columns` equal panes of a width x height image, the same way.
+std::vector<Pane> gridPanes(int rows, int columns, int width, int height, int gap = 2);
 
 } // namespace twh::render

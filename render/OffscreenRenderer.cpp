@@ -96,6 +96,15 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(Targets& targets, int width, 
   return Done{};
 }
 
+namespace {
+
+bool overlap(const Pane& a, const Pane& b) {
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
+         b.y < a.y + a.height;
+}
+
+} // namespace
+
 Result<QImage> OffscreenRenderer::render(const Scene& scene, Layout layout,
                                          std::span<const SceneView> views, int width, int height) {
   return render(std::span<const Scene>(&scene, 1), layout, views, width, height);
@@ -110,12 +119,17 @@ Result<QImage> OffscreenRenderer::render(std::span<const Scene> scenes, Layout l
   return collect();
 }
 
+Result<QImage> OffscreenRenderer::render(std::span<const Scene> scenes,
+                                         std::span<const FrameView> views, int width, int height) {
+  if (!submitted_.empty())
+    return Error{"", 0, "render() while frames are in flight: collect them first"};
+  if (auto submittedFrame = submit(scenes, views, width, height); !submittedFrame)
+    return submittedFrame.error();
+  return collect();
+}
+
 Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout layout,
                                        std::span<const SceneView> views, int width, int height) {
-  if (submitted_.size() >= kInFlight)
-    return Error{"", 0,
-                 std::to_string(kInFlight) + " frames are in flight: collect one before "
-                                             "submitting another"};
   if (scenes.size() != 1 && int(scenes.size()) != paneCount(layout))
     return Error{"", 0,
                  "the layout has " + std::to_string(paneCount(layout)) + " panes but " +
@@ -124,10 +138,34 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout lay
     return Error{"", 0,
                  "the layout has " + std::to_string(paneCount(layout)) + " panes but " +
                      std::to_string(views.size()) + " views were given"};
+  const std::vector<Pane> panes = layoutPanes(layout, width, height);
+  std::vector<FrameView> placed;
+  for (std::size_t i = 0; i < panes.size(); ++i)
+    placed.push_back({panes[i], views[i].camera, views[i].label, scenes.size() == 1 ? 0 : i});
+  return submit(scenes, placed, width, height);
+}
+
+Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes,
+                                       std::span<const FrameView> views, int width, int height) {
+  if (submitted_.size() >= kInFlight)
+    return Error{"", 0,
+                 std::to_string(kInFlight) + " frames are in flight: collect one before "
+                                             "submitting another"};
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     return Error{"", 0,
                  "image size " + std::to_string(width) + "x" + std::to_string(height) +
                      " is outside 16x16 to 8192x8192"};
+  for (const FrameView& view : views) {
+    const Pane& a = view.area;
+    if (view.scene >= scenes.size())
+      return Error{"", 0,
+                   "a view shows scene " + std::to_string(view.scene) + " of " +
+                       std::to_string(scenes.size())};
+    if (a.x < 0 || a.y < 0 || a.width < 1 || a.height < 1 || a.x + a.width > width ||
+        a.y + a.height > height)
+      return Error{"", 0, "a view's area lies outside the " + std::to_string(width) + "x" +
+                              std::to_string(height) + " image"};
+  }
   if (!context_->makeCurrent(surface_.get()))
     return Error{"", 0, "could not make the OpenGL context current"};
   // Frames in flight take turns: a frame never draws into one not yet read back.
@@ -143,20 +181,26 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout lay
   auto* gl = context_->extraFunctions();
   gl->glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   gl->glClear(GL_COLOR_BUFFER_BIT); // the depth: by drawFrame
-  Submitted frame;
-  frame.panes = layoutPanes(layout, width, height);
-  std::vector<PaneDraw> panes;
+  // A view over another (an inset) is drawn after it, in a pass of its own: each pass
+  // starts from a clear depth and draws its backdrops first.
+  std::vector<std::vector<PaneDraw>> passes;
+  std::vector<std::size_t> passOf;
   ReadbackThread::Frame drawn{targets.resolved->texture(), width, height, nullptr, {}};
-  for (std::size_t i = 0; i < frame.panes.size(); ++i) {
-    const Pane& pane = frame.panes[i];
-    const Scene& scene = scenes[scenes.size() == 1 ? 0 : i];
-    panes.push_back({&scene,
-                     views[i].camera,
-                     {pane.x, height - pane.y - pane.height, pane.width, pane.height}});
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const Pane& pane = views[i].area;
+    std::size_t pass = 0;
+    for (std::size_t j = 0; j < i; ++j)
+      if (overlap(pane, views[j].area)) pass = std::max(pass, passOf[j] + 1);
+    passOf.push_back(pass);
+    if (passes.size() <= pass) passes.resize(pass + 1);
+    const Scene& scene = scenes[views[i].scene];
+    passes[pass].push_back({&scene, views[i].camera,
+                            {pane.x, height - pane.y - pane.height, pane.width, pane.height}});
     if (fxaa_)
       drawn.smooth.push_back(FxaaPass::characterRegion(scene, views[i].camera, pane, height));
   }
-  renderer_->drawFrame(panes);
+  for (const std::vector<PaneDraw>& pass : passes)
+    renderer_->drawFrame(pass);
   if (targets.multisampled)
     QOpenGLFramebufferObject::blitFramebuffer(targets.resolved.get(), targets.multisampled.get());
   // Hands the frame to Mesa's rasteriser threads now; the read-back thread waits for it.
@@ -164,6 +208,7 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes, Layout lay
   gl->glFlush();
   QOpenGLFramebufferObject::bindDefault();
   context_->doneCurrent();
+  Submitted frame;
   frame.pixels = readback_->finish(std::move(drawn));
   frame.scenes.assign(scenes.begin(), scenes.end());
   frame.views.assign(views.begin(), views.end());
@@ -180,12 +225,7 @@ Result<QImage> OffscreenRenderer::collect() {
   if (!pixels) return pixels.error();
   QImage image = std::move(pixels.value());
   QPainter painter(&image);
-  if (frame.scenes.size() == 1)
-    paintPaneOverlay(painter, frame.scenes[0], frame.panes, frame.views);
-  else
-    for (std::size_t i = 0; i < frame.panes.size(); ++i)
-      paintPaneOverlay(painter, frame.scenes[i], {frame.panes[i]},
-                       std::span<const SceneView>(frame.views).subspan(i, 1));
+  paintViewOverlays(painter, frame.scenes, frame.views);
   painter.end();
   return image;
 }

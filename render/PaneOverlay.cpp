@@ -32,19 +32,21 @@ std::vector<LegendEntry> legendEntries(const Scene& scene) {
 
 } // namespace
 
-void paintPaneOverlay(QPainter& painter, const Scene& scene, const std::vector<Pane>& panes,
-                      std::span<const SceneView> views) {
-  const std::vector<LegendEntry> legend = legendEntries(scene);
+void paintViewOverlays(QPainter& painter, std::span<const Scene> scenes,
+                       std::span<const FrameView> views) {
   painter.save();
   painter.setRenderHint(QPainter::Antialiasing);
-  for (std::size_t i = 0; i < std::min(panes.size(), views.size()); ++i) {
-    const Pane& pane = panes[i];
+  for (const FrameView& view : views) {
+    if (view.scene >= scenes.size()) continue;
+    const std::vector<LegendEntry> legend =
+        view.legend ? legendEntries(scenes[view.scene]) : std::vector<LegendEntry>{};
+    const Pane& pane = view.area;
     QFont font = painter.font();
     font.setPixelSize(std::clamp(pane.height / 28, 11, 22));
     painter.setFont(font);
     const QFontMetrics metrics(font);
     const int pad = metrics.height() / 3;
-    const QString label = QString::fromStdString(views[i].label);
+    const QString label = QString::fromStdString(view.label);
     if (!label.isEmpty()) {
       const QRect box(pane.x + pad, pane.y + pad, metrics.horizontalAdvance(label) + 2 * pad,
                       metrics.height() + pad);

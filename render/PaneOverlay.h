@@ -10,10 +10,10 @@ class QPainter;
 
 namespace twh::render {
 
-/// Paints each pane's label (top left) and, when the scene shows ghost hands, a legend of
-/// their colours (bottom left) with QPainter over an image or widget already drawn.
-/// Views beyond the panes, and panes beyond the views, are ignored.
-void paintPaneOverlay(QPainter& painter, const Scene& scene, const std::vector<Pane>& panes,
-                      std::span<const SceneView> views);
+/// Paints each view's label (top left of its area) and, when its scene shows ghost hands and
+/// the view asks for it, a legend of their colours (bottom left) with QPainter over an image
+/// or widget already drawn. Views whose scene index is out of range are ignored.
+void paintViewOverlays(QPainter& painter, std::span<const Scene> scenes,
+                       std::span<const FrameView> views);
 
 } // namespace twh::render

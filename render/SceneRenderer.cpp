@@ -17,7 +17,6 @@
 namespace twh::render {
 namespace {
 
-constexpr float kGhostAlpha = 0.55f;
 constexpr float kXrayAlpha = 0.30f;
 
 glm::vec3 linear(glm::vec3 srgb) {
@@ -347,7 +346,7 @@ void SceneRenderer::drawPane(const Scene& scene, const PanePose& pose, const Cam
       for (const GhostHands& ghost : character.ghosts) {
         if (!mesh.skinMatrices(ghost.pose, skin)) continue;
         setSkin(skin);
-        setColour(ghost.colour, kGhostAlpha);
+        setColour(ghost.colour, ghost.opacity);
         drawRange(mesh.leftHand(detail));
         drawRange(mesh.rightHand(detail));
       }

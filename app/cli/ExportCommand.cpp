@@ -18,6 +18,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <variant>
 
 extern char** environ;
 
@@ -88,12 +89,11 @@ std::optional<std::string> synthesize(const std::string& model, const std::strin
   return std::nullopt;
 }
 
-} // namespace
-
-int runExport(const std::vector<std::string>& args) {
-  CommandLine cmd(
-      "twh export --bvh FILE [--wav FILE] [--model FILE.bvh ...] [--layout single|overlay|grid] "
-      "[--camera NAME] [--from S] [--to S] [--size WxH] [--fps N] [--codec h264|mpeg4] "
+CommandLine exportCommandLine() {
+  return CommandLine(
+      "twh export --bvh FILE [--wav FILE] [--model FILE.bvh ...] "
+      "[--layout single|overlay|grid|compare-hands] [--camera NAME] [--from S] [--to S] "
+      "[--size WxH] [--fps N] [--codec h264|mpeg4] "
       "(--out FILE.mp4 | --png-dir DIR)",
       "Renders a take, or a stretch of it, to an MP4 (H.264 or MPEG-4 part 2 with the take's\n"
       "audio as AAC) or a PNG sequence, with the same OpenGL renderer as the studio (offscreen;\n"
@@ -108,9 +108,16 @@ int runExport(const std::vector<std::string>& args) {
         "to 3, repeatable",
         true},
        {"layout", "LAYOUT",
-        "single (default), overlay (models' hands as ghosts over the take) or grid (2x2: the "
-        "take and up to 3 models; without models four cameras)"},
-       {"camera", "NAME", "front (default), side, top, hands or follow"},
+        "single (default), overlay (models' hands as ghosts over the take), grid (the take and "
+        "up to 3 models, 2x2; without models four cameras) or compare-hands (the same panes "
+        "through the hand cameras)"},
+       {"camera", "NAME",
+        "front (default), side, top, hands (both hands, each in half the pane), left-hand, "
+        "right-hand or follow"},
+       {"stabilise", "", "hand cameras turn with the wrist, fingers up (only the fingers move)"},
+       {"hands-inset", "", "both hands in the bottom right corner of each body view"},
+       {"no-reference-ghost", "",
+        "leave out the captured hands drawn faintly under each model's in its pane"},
        {"from", "S", "start in seconds of the take (default 0)"},
        {"to", "S", "end in seconds of the take (default: its end)"},
        {"size", "WxH", "frame size, even, from 640x360 to 1920x1080 (default 1280x720)"},
@@ -130,6 +137,82 @@ int runExport(const std::vector<std::string>& args) {
         "bound to the take's joints by name"},
        {"png-dir", "DIR", "write a PNG sequence (and audio.wav) into this new folder instead"},
        {"out", "FILE.mp4", "the MP4 to write"}});
+}
+
+/// The settings the options give, or the usage error to report.
+std::variant<exporter::ExportSettings, std::string> parseExportSettings(const CommandLine& cmd) {
+  exporter::ExportSettings settings;
+  const auto layout = exporter::parseExportLayout(cmd.value("layout").value_or("single"));
+  if (!layout) return std::string("--layout expects single, overlay, grid or compare-hands");
+  settings.layout = *layout;
+  const auto camera = render::parseCameraPreset(cmd.value("camera").value_or("front"));
+  if (!camera)
+    return std::string("--camera expects front, side, top, hands, left-hand, right-hand or follow");
+  settings.camera = *camera;
+  settings.cameraOptions.stabilised = cmd.has("stabilise");
+  settings.handsInset = cmd.has("hands-inset");
+  settings.referenceGhost = !cmd.has("no-reference-ghost");
+  const auto codec = exporter::parseVideoCodec(cmd.value("codec").value_or("h264"));
+  if (!codec) return std::string("--codec expects h264 or mpeg4, not '" + *cmd.value("codec") + "'");
+  settings.codec = *codec;
+  if (auto size = cmd.value("size"))
+    if (auto error = parseSize(*size, settings)) return *error;
+  std::string error;
+  if (cmd.has("from")) {
+    const auto from = cmd.number("from", 0, 1e9, error);
+    if (!from) return error;
+    settings.from = *from;
+  }
+  if (cmd.has("to")) {
+    const auto to = cmd.number("to", 0, 1e9, error);
+    if (!to) return error;
+    settings.to = *to;
+  }
+  if (cmd.has("fps")) {
+    const auto fps = cmd.number("fps", 1e-3, 1000, error);
+    if (!fps) return error;
+    settings.fps = *fps;
+  }
+  if (cmd.has("crf")) {
+    const auto crf = cmd.wholeNumber("crf", 0, 51, error);
+    if (!crf) return error;
+    settings.crf = int(*crf);
+  }
+  if (cmd.has("samples")) {
+    const auto samples = cmd.wholeNumber("samples", 0, 16, error);
+    if (!samples) return error;
+    settings.samples = int(*samples);
+  }
+  const std::string fxaa = cmd.value("fxaa").value_or("on");
+  if (fxaa != "on" && fxaa != "off") return std::string("--fxaa expects on or off");
+  settings.fxaa = fxaa == "on";
+  settings.burnIn = !cmd.has("no-burn-in");
+  if (cmd.has("burn-in")) {
+    if (*cmd.value("burn-in") != "annotation")
+      return std::string("--burn-in expects annotation, not '" + *cmd.value("burn-in") + "'");
+    if (!settings.burnIn) return std::string("give --burn-in annotation or --no-burn-in, not both");
+    settings.burnInAnnotations = true;
+  }
+  settings.floor = !cmd.has("no-floor");
+  settings.character = cmd.value("character").value_or("");
+  settings.out = cmd.value("out").value_or("");
+  settings.pngDir = cmd.value("png-dir").value_or("");
+  return settings;
+}
+
+/// The take's annotations, for their burn-in.
+Result<AnnotationDocument> annotationsForBurnIn(const std::string& bvh) {
+  const fs::path sidecar = annotationSidecarPath(bvh);
+  if (!fs::exists(sidecar))
+    return Error{sidecar.string(), 0,
+                 "no such file; --burn-in annotation reads the take's annotations there"};
+  return readAnnotationsJson(sidecar);
+}
+
+} // namespace
+
+int runExport(const std::vector<std::string>& args) {
+  CommandLine cmd = exportCommandLine();
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   if (!cmd.positional().empty())
@@ -137,67 +220,13 @@ int runExport(const std::vector<std::string>& args) {
   if (!cmd.has("bvh")) return failUsage("export needs --bvh FILE");
   if (cmd.has("out") == cmd.has("png-dir"))
     return failUsage("export needs either --out FILE.mp4 or --png-dir DIR");
-
-  exporter::ExportSettings settings;
-  const auto layout = exporter::parseExportLayout(cmd.value("layout").value_or("single"));
-  if (!layout) return failUsage("--layout expects single, overlay or grid");
-  settings.layout = *layout;
-  const auto camera = render::parseCameraPreset(cmd.value("camera").value_or("front"));
-  if (!camera) return failUsage("--camera expects front, side, top, hands or follow");
-  settings.camera = *camera;
-  const auto codec = exporter::parseVideoCodec(cmd.value("codec").value_or("h264"));
-  if (!codec) return failUsage("--codec expects h264 or mpeg4, not '" + *cmd.value("codec") + "'");
-  settings.codec = *codec;
-  if (auto size = cmd.value("size"))
-    if (auto error = parseSize(*size, settings)) return failUsage(*error);
-  std::string error;
-  if (cmd.has("from")) {
-    const auto from = cmd.number("from", 0, 1e9, error);
-    if (!from) return failUsage(error);
-    settings.from = *from;
-  }
-  if (cmd.has("to")) {
-    const auto to = cmd.number("to", 0, 1e9, error);
-    if (!to) return failUsage(error);
-    settings.to = *to;
-  }
-  if (cmd.has("fps")) {
-    const auto fps = cmd.number("fps", 1e-3, 1000, error);
-    if (!fps) return failUsage(error);
-    settings.fps = *fps;
-  }
-  if (cmd.has("crf")) {
-    const auto crf = cmd.wholeNumber("crf", 0, 51, error);
-    if (!crf) return failUsage(error);
-    settings.crf = int(*crf);
-  }
-  if (cmd.has("samples")) {
-    const auto samples = cmd.wholeNumber("samples", 0, 16, error);
-    if (!samples) return failUsage(error);
-    settings.samples = int(*samples);
-  }
-  const std::string fxaa = cmd.value("fxaa").value_or("on");
-  if (fxaa != "on" && fxaa != "off") return failUsage("--fxaa expects on or off");
-  settings.fxaa = fxaa == "on";
-  settings.burnIn = !cmd.has("no-burn-in");
-  if (cmd.has("burn-in")) {
-    if (*cmd.value("burn-in") != "annotation")
-      return failUsage("--burn-in expects annotation, not '" + *cmd.value("burn-in") + "'");
-    if (!settings.burnIn) return failUsage("give --burn-in annotation or --no-burn-in, not both");
-    settings.burnInAnnotations = true;
-  }
-  settings.floor = !cmd.has("no-floor");
-  settings.character = cmd.value("character").value_or("");
-  settings.out = cmd.value("out").value_or("");
-  settings.pngDir = cmd.value("png-dir").value_or("");
+  auto parsed = parseExportSettings(cmd);
+  if (auto* error = std::get_if<std::string>(&parsed)) return failUsage(*error);
+  const exporter::ExportSettings settings = std::get<exporter::ExportSettings>(std::move(parsed));
 
   std::optional<AnnotationDocument> annotations;
   if (settings.burnInAnnotations) {
-    const fs::path sidecar = annotationSidecarPath(*cmd.value("bvh"));
-    if (!fs::exists(sidecar))
-      return failUsage(sidecar.string() +
-                       ": no such file; --burn-in annotation reads the take's annotations there");
-    auto read = readAnnotationsJson(sidecar);
+    auto read = annotationsForBurnIn(*cmd.value("bvh"));
     if (!read) return failUsage(read.error().text());
     annotations = std::move(read.value());
   }

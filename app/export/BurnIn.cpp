@@ -19,14 +19,19 @@ std::string formatTimeCode(double seconds) {
 
 namespace {
 
+QFont burnInFont(int imageHeight) {
+  QFont font;
+  font.setPixelSize(std::clamp(imageHeight / 30, 11, 32));
+  font.setStyleHint(QFont::Monospace);
+  return font;
+}
+
 /// Lines of text on a translucent plate at the image's top or bottom right corner, so they
 /// read over the floor and the background alike.
 void paintPlate(QImage& image, const std::vector<std::string>& lines, bool top) {
   QPainter painter(&image);
   painter.setRenderHint(QPainter::Antialiasing);
-  QFont font = painter.font();
-  font.setPixelSize(std::clamp(image.height() / 30, 11, 32));
-  font.setStyleHint(QFont::Monospace);
+  const QFont font = burnInFont(image.height());
   painter.setFont(font);
   const QFontMetrics metrics(font);
   const int pad = metrics.height() / 3;
@@ -65,6 +70,29 @@ std::vector<std::string> annotationLines(const AnnotationDocument& annotations,
 
 void paintAnnotationBurnIn(QImage& image, const std::vector<std::string>& lines) {
   if (!lines.empty()) paintPlate(image, lines, true);
+}
+
+int burnInBandHeight(int imageHeight) {
+  return QFontMetrics(burnInFont(imageHeight)).height() * 4 / 3;
+}
+
+void paintBurnInBand(QImage& image, int band, const std::string& takeName, double takeSeconds,
+                     const std::vector<std::string>& annotationLines) {
+  QPainter painter(&image);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setFont(burnInFont(image.height()));
+  const QRect area(0, image.height() - band, image.width(), band);
+  painter.fillRect(area, QColor(38, 40, 45));
+  painter.setPen(QColor(235, 235, 238));
+  const int pad = band / 4;
+  const QRect text = area.adjusted(pad, 0, -pad, 0);
+  painter.drawText(text, Qt::AlignRight | Qt::AlignVCenter,
+                   QString::fromStdString(takeName + "   " + formatTimeCode(takeSeconds)));
+  std::string joined;
+  for (const std::string& line : annotationLines)
+    joined += (joined.empty() ? "" : "   ") + line;
+  painter.setPen(QColor(255, 236, 170));
+  painter.drawText(text, Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(joined));
 }
 
 } // namespace twh::exporter

@@ -24,4 +24,11 @@ std::vector<std::string> annotationLines(const AnnotationDocument& annotations, 
 /// bottom left), on the same plate as paintBurnIn's; nothing when there are none.
 void paintAnnotationBurnIn(QImage& image, const std::vector<std::string>& lines);
 
+/// Height of the band a clip of several panes keeps under them for its burn-in.
+int burnInBandHeight(int imageHeight);
+/// Paints the bottom `band` pixels of the image as that band: the annotation lines (if any)
+/// side by side at the left, the take's name and time code at the right.
+void paintBurnInBand(QImage& image, int band, const std::string& takeName, double takeSeconds,
+                     const std::vector<std::string>& annotationLines);
+
 } // namespace twh::exporter

@@ -18,5 +18,5 @@ add_library(twh_export STATIC
 target_include_directories(twh_export PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twh_export
   PUBLIC twh_render twh_motion twh_audio twh_annotations Qt6::Gui
-  PRIVATE twh_io twh_takes PkgConfig::FFMPEG ${LIBYUV_LIBRARY} Threads::Threads)
+  PRIVATE twh_io twh_takes twh_synthesis PkgConfig::FFMPEG ${LIBYUV_LIBRARY} Threads::Threads)
 target_include_directories(twh_export PRIVATE ${LIBYUV_INCLUDE_DIR})

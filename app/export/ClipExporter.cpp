@@ -67,7 +67,7 @@ Result<ExportSummary> exportClip(const ExportInput& input, const ExportSettings&
   summary.range = *range;
   EncodeWorker worker(*sink.value(), kQueuedFrames);
   std::vector<render::Scene> scenes;
-  std::vector<render::SceneView> views;
+  std::vector<render::FrameView> views;
   // Frame i is submitted before frame i - 1 is read back, so that Mesa rasterises one frame
   // while this thread prepares and draws the next.
   const struct DiscardOnReturn {
@@ -79,10 +79,16 @@ Result<ExportSummary> exportClip(const ExportInput& input, const ExportSettings&
     const auto collectStart = Clock::now();
     auto image = renderer.collect();
     if (!image) return image.error();
-    if (settings.burnIn) paintBurnIn(image.value(), input.takeName, range->timeOf(collected));
-    if (settings.burnInAnnotations && input.annotations)
-      paintAnnotationBurnIn(image.value(),
-                            annotationLines(*input.annotations, range->timeOf(collected)));
+    const double seconds = range->timeOf(collected);
+    const std::vector<std::string> lines = settings.burnInAnnotations && input.annotations
+                                               ? annotationLines(*input.annotations, seconds)
+                                               : std::vector<std::string>{};
+    if (clip->burnInBand() > 0) {
+      paintBurnInBand(image.value(), clip->burnInBand(), input.takeName, seconds, lines);
+    } else {
+      if (settings.burnIn) paintBurnIn(image.value(), input.takeName, seconds);
+      paintAnnotationBurnIn(image.value(), lines);
+    }
     summary.renderSeconds += secondsSince(collectStart);
     ++collected;
     if (!worker.push(std::move(image.value()))) return false;
@@ -100,7 +106,7 @@ Result<ExportSummary> exportClip(const ExportInput& input, const ExportSettings&
     const auto frameStart = Clock::now();
     clip->frame(i, scenes, views);
     if (auto submitted =
-            renderer.submit(scenes, clip->layout(), views, settings.width, settings.height);
+            renderer.submit(scenes, views, settings.width, settings.height);
         !submitted)
       return submitted.error();
     summary.renderSeconds += secondsSince(frameStart);

@@ -24,6 +24,7 @@ std::optional<ExportLayout> parseExportLayout(std::string_view name) {
   if (name == "single") return ExportLayout::Single;
   if (name == "overlay") return ExportLayout::Overlay;
   if (name == "grid") return ExportLayout::Grid;
+  if (name == "compare-hands") return ExportLayout::CompareHands;
   return std::nullopt;
 }
 
@@ -61,6 +62,10 @@ Result<ClipRange> validateExport(const ExportInput& input, const ExportSettings&
                         " models were given; a clip shows at most 3");
   if (settings.layout == ExportLayout::Overlay && input.models.empty())
     return settingError("the overlay layout needs at least one model");
+  if (settings.layout == ExportLayout::CompareHands && input.models.empty())
+    return settingError("the compare-hands layout needs at least one model");
+  if (settings.handsInset && settings.layout == ExportLayout::CompareHands)
+    return settingError("the hands inset is for body views; compare-hands shows hands already");
   if (settings.burnInAnnotations && !input.annotations)
     return settingError("the annotation burn-in needs the take's annotations");
   for (const LabelledMotion& model : input.models) {

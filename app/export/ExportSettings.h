@@ -16,15 +16,16 @@
 namespace twh::exporter {
 
 /// What a clip shows: the captured take in one view; the take with each model's fingers
-/// over it as translucent ghost hands; or a 2x2 grid of the take and up to three models,
-/// each a whole character (with no model, the take through four cameras).
-enum class ExportLayout { Single, Overlay, Grid };
+/// over it as translucent ghost hands; a 2x2 grid of the take and up to three models,
+/// each a whole character (with no model, the take through four cameras); or the same
+/// panes through the hand cameras (both hands a pane, unless the camera is one hand's).
+enum class ExportLayout { Single, Overlay, Grid, CompareHands };
 
 /// The video codec of an MP4: H.264 (libx264, yuv420p, quality by CRF) or MPEG-4 part 2
 /// (libavcodec's mpeg4), which H.264 falls back to when libx264 is missing.
 enum class VideoCodec { H264, Mpeg4 };
 
-/// "single", "overlay", "grid"; nullopt for anything else.
+/// "single", "overlay", "grid", "compare-hands"; nullopt for anything else.
 std::optional<ExportLayout> parseExportLayout(std::string_view name);
 /// "h264", "mpeg4"; nullopt for anything else.
 std::optional<VideoCodec> parseVideoCodec(std::string_view name);
@@ -57,6 +58,9 @@ struct ExportInput {
 struct ExportSettings {
   ExportLayout layout = ExportLayout::Single;
   render::CameraPreset camera = render::CameraPreset::Front;
+  render::CameraOptions cameraOptions; ///< wrist-stabilised hand cameras
+  bool handsInset = false;     ///< both hands in a corner of each body view (not compare-hands)
+  bool referenceGhost = true;  ///< the captured hands, faint, under each model's in its pane
   double from = 0.0;
   std::optional<double> to; ///< none: the end of the take
   int width = 1280;

@@ -127,13 +127,14 @@ TEST_CASE("an overlay draws each model's hands over the take") {
   settings.camera = render::CameraPreset::Hands;
   REQUIRE(exportClip(input, settings, renderer()).ok());
   const QImage frame = decodeFrame(settings.out, 0.1);
-  long magenta = 0;
+  // The first model's ghost colour, vermillion, over the skin: red well above green and blue.
+  long vermillion = 0;
   for (int y = 0; y < frame.height(); ++y)
     for (int x = 0; x < frame.width(); ++x) {
       const QRgb p = frame.pixel(x, y);
-      magenta += qRed(p) > qGreen(p) + 60 && qBlue(p) > qGreen(p) + 30;
+      vermillion += qRed(p) > qGreen(p) + 70 && qGreen(p) > qBlue(p) + 10;
     }
-  CHECK(magenta > 200); // the first model's ghost colour
+  CHECK(vermillion > 200);
 }
 
 TEST_CASE("cancelling an export leaves nothing behind") {

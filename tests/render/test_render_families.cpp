@@ -10,6 +10,8 @@
 #include <QImage>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 using namespace twh;
 using namespace twh::render;
@@ -141,17 +143,41 @@ TEST_CASE("every family's body is one piece from the head to the feet and stands
   }
 }
 
-TEST_CASE("the hands camera frames the hands of any family, not the chest") {
-  for (const char* stem : {"mixamo", "biovision", "optitrack"}) {
-    INFO(stem);
-    const Family family = load(stem);
-    const Scene scene = sceneOf(family, 0);
-    const Camera camera = presetCamera(CameraPreset::Hands, scene, float(kWidth) / kHeight);
-    const glm::vec3 left(
-        scene.characters.front().pose[std::size_t(family.roles.hands[kLeft])].translation);
-    const glm::vec3 right(
-        scene.characters.front().pose[std::size_t(family.roles.hands[kRight])].translation);
-    // Aimed between the hands, not at the pelvis or the chest below them.
-    CHECK(glm::length(camera.target - 0.5f * (left + right)) < 15.0f * family.mesh->frame().unit);
+TEST_CASE("each hand camera fills its view with that hand, in every family") {
+  for (const char* stem : {"mixamo", "biovision", "optitrack", "cmu", "humanik", "blender", "xsens"}) {
+    for (bool stabilised : {false, true}) {
+      INFO(stem << (stabilised ? ", wrist-stabilised" : ""));
+      const Family family = load(stem);
+      const Scene scene = sceneOf(family, 0);
+      for (std::size_t side : {kLeft, kRight}) {
+        const std::vector<FrameView> views =
+            presetViews(side == kLeft ? CameraPreset::LeftHand : CameraPreset::RightHand, scene,
+                        {0, 0, 1280, 720}, {stabilised});
+        REQUIRE(views.size() == 1);
+        const Camera& camera = views[0].camera;
+        glm::vec2 low(1e9f), high(-1e9f);
+        std::vector<int> joints{family.roles.hands[side]};
+        for (const auto& finger : family.roles.fingers[side])
+          joints.insert(joints.end(), finger.begin(), finger.end());
+        for (int joint : joints) {
+          const glm::vec3 p = camera.project(
+              glm::vec3(scene.characters.front().pose[std::size_t(joint)].translation), 1280, 720);
+          low = glm::min(low, glm::vec2(p)), high = glm::max(high, glm::vec2(p));
+        }
+        CHECK(low.x >= 0.0f);
+        CHECK(low.y >= 0.0f);
+        CHECK(high.x <= 1280.0f);
+        CHECK(high.y <= 720.0f);
+        CHECK(std::max(high.x - low.x, high.y - low.y) >= 360.0f);
+        // A close-up of that hand: the other one, an arm span away, is out of the picture.
+        const glm::vec3 other = camera.project(
+            glm::vec3(scene.characters.front()
+                          .pose[std::size_t(family.roles.hands[1 - side])]
+                          .translation),
+            1280, 720);
+        CHECK((other.z < 0.0f || other.x < 0.0f || other.x > 1280.0f || other.y < 0.0f ||
+               other.y > 720.0f));
+      }
+    }
   }
 }

@@ -56,9 +56,12 @@ ClipExportDialog::ClipExportDialog(const ClipExportDefaults& defaults, QWidget* 
                    int(exporter::ExportLayout::Overlay));
   layout_->addItem(tr("Compare grid (captured and three models)"),
                    int(exporter::ExportLayout::Grid));
-  if (!defaults.overlayModels)
-    if (auto* items = qobject_cast<QStandardItemModel*>(layout_->model()))
-      items->item(1)->setEnabled(false);
+  layout_->addItem(tr("Compare hands (captured and three models, hand cameras)"),
+                   int(exporter::ExportLayout::CompareHands));
+  if (auto* items = qobject_cast<QStandardItemModel*>(layout_->model())) {
+    if (!defaults.overlayModels) items->item(1)->setEnabled(false);
+    if (!defaults.comparedModels) items->item(3)->setEnabled(false);
+  }
   layout_->setCurrentIndex(layout_->findData(int(defaults.layout)));
   form->addRow(tr("Layout:"), layout_);
 
@@ -66,10 +69,18 @@ ClipExportDialog::ClipExportDialog(const ClipExportDefaults& defaults, QWidget* 
   camera_->setObjectName(QStringLiteral("camera"));
   for (render::CameraPreset preset :
        {render::CameraPreset::Front, render::CameraPreset::Side, render::CameraPreset::Top,
-        render::CameraPreset::Hands, render::CameraPreset::Follow})
+        render::CameraPreset::Hands, render::CameraPreset::LeftHand,
+        render::CameraPreset::RightHand, render::CameraPreset::Follow})
     camera_->addItem(QString::fromUtf8(render::cameraPresetName(preset).data()), int(preset));
   camera_->setCurrentIndex(camera_->findData(int(defaults.camera)));
   form->addRow(tr("Camera:"), camera_);
+  stabilised_ = new QCheckBox(tr("Hand cameras turn with the wrist"), this);
+  stabilised_->setObjectName(QStringLiteral("stabilised"));
+  stabilised_->setChecked(defaults.stabilised);
+  handsInset_ = new QCheckBox(tr("Both hands in a corner of body views"), this);
+  handsInset_->setObjectName(QStringLiteral("handsInset"));
+  form->addRow(tr("Hands:"), stabilised_);
+  form->addRow(QString(), handsInset_);
 
   size_ = new QComboBox(this);
   size_->setObjectName(QStringLiteral("size"));
@@ -127,6 +138,9 @@ exporter::ExportSettings ClipExportDialog::settings() const {
   settings.to = to_->value();
   settings.layout = exporter::ExportLayout(layout_->currentData().toInt());
   settings.camera = render::CameraPreset(camera_->currentData().toInt());
+  settings.cameraOptions.stabilised = stabilised_->isChecked();
+  settings.handsInset = handsInset_->isChecked() &&
+                        settings.layout != exporter::ExportLayout::CompareHands;
   const QSize size = size_->currentData().toSize();
   settings.width = size.width();
   settings.height = size.height();

@@ -24,6 +24,8 @@ struct ClipExportDefaults {
   exporter::ExportLayout layout = exporter::ExportLayout::Single;
   render::CameraPreset camera = render::CameraPreset::Front;
   bool overlayModels = false;
+  bool comparedModels = false; ///< some compared model has a result (the compare layouts)
+  bool stabilised = false;     ///< the view's hand cameras turn with the wrist
   bool annotations = false; ///< the take has annotation tiers to burn in
   QString output;
 };
@@ -56,6 +58,8 @@ private:
   QDoubleSpinBox* fps_ = nullptr;
   QComboBox* codec_ = nullptr;
   QCheckBox* annotations_ = nullptr;
+  QCheckBox* stabilised_ = nullptr;
+  QCheckBox* handsInset_ = nullptr;
   QLineEdit* output_ = nullptr;
   QLabel* message_ = nullptr;
 };

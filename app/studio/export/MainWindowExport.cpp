@@ -15,12 +15,12 @@ namespace twh::studio {
 
 namespace {
 
-// The models a layout shows: the ghosts of the overlay, the compared models of the grid
-// (those with a result), none for a single view; at most exporter::kMaxModels.
+// The models a layout shows: the ghosts of the overlay, the compared models of the compare
+// layouts (those with a result), none for a single view; at most exporter::kMaxModels.
 std::vector<ModelMotion> exportedModels(exporter::ExportLayout layout, const ModelsPanel& models) {
   std::vector<ModelMotion> out;
   if (layout == exporter::ExportLayout::Overlay) out = models.ghosts();
-  if (layout == exporter::ExportLayout::Grid) {
+  if (layout == exporter::ExportLayout::Grid || layout == exporter::ExportLayout::CompareHands) {
     const std::vector<ModelMotion> panes = models.comparePanes();
     for (std::size_t i = 1; i < panes.size(); ++i)
       if (panes[i].motion) out.push_back(panes[i]);
@@ -49,9 +49,14 @@ void MainWindow::showExportDialog() {
       selected ? std::min(timeline_->selectionEnd(), defaults.duration) : defaults.duration;
   defaults.overlayModels = !models_->ghosts().empty();
   defaults.annotations = !annotations_->session().document().tiers().empty();
-  defaults.layout = compareMode()            ? exporter::ExportLayout::Grid
+  defaults.comparedModels = !exportedModels(exporter::ExportLayout::Grid, *models_).empty();
+  const bool comparingHands =
+      compareMode() && defaults.comparedModels && viewport_->compareLayout() != CompareLayout::Bodies;
+  defaults.layout = comparingHands           ? exporter::ExportLayout::CompareHands
+                    : compareMode()          ? exporter::ExportLayout::Grid
                     : defaults.overlayModels ? exporter::ExportLayout::Overlay
                                              : exporter::ExportLayout::Single;
+  defaults.stabilised = viewport_->stabilised();
   defaults.camera = viewport_->preset();
   const QFileInfo bvh(QString::fromStdString(take_->files.bvh.string()));
   defaults.output = bvh.dir().filePath(QStringLiteral("%1_%2-%3s.mp4")

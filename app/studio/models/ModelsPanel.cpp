@@ -262,7 +262,7 @@ std::vector<ModelMotion> ModelsPanel::ghosts() const {
   return out;
 }
 
-std::vector<ModelMotion> ModelsPanel::comparePanes() const {
+std::vector<ModelMotion> ModelsPanel::comparePanes(std::optional<FrameRange> window) const {
   std::vector<ModelMotion> out;
   if (!take_) return out;
   out.push_back({std::shared_ptr<const Motion>(take_, &take_->motion), 0, {}, "captured"});
@@ -270,13 +270,17 @@ std::vector<ModelMotion> ModelsPanel::comparePanes() const {
     const auto found = result(i);
     const glm::vec3 c = render::kGhostColours[i % render::kGhostColours.size()];
     const std::string label =
-        QString(architectureName(models_[i].architecture)).toUpper().toStdString();
-    if (found)
-      out.push_back(
-          {found->motion, found->range.first, c,
-           label + QStringLiteral(" %1 deg").arg(found->errorDegrees, 0, 'f', 2).toStdString()});
-    else
+        QString(architectureName(models_[i].architecture)).toUpper().toStdString() + " " +
+        models_[i].name;
+    if (!found) {
       out.push_back({nullptr, 0, c, label + " (not synthesized)"});
+      continue;
+    }
+    const std::optional<double> inView =
+        window ? errorOver(*found, take_->motion, *window) : std::nullopt;
+    const QString error = inView ? tr("%1\u00b0 in view").arg(*inView, 0, 'f', 1)
+                                 : tr("%1\u00b0").arg(found->errorDegrees, 0, 'f', 1);
+    out.push_back({found->motion, found->range.first, c, label + ", " + error.toStdString()});
   }
   return out;
 }

@@ -65,8 +65,10 @@ public:
   std::shared_ptr<const SynthesisResult> result(std::size_t index) const;
   /// Ghost hands of the models whose overlay is on and that have a result.
   std::vector<ModelMotion> ghosts() const;
-  /// The captured take and the first three models, for the compare view.
-  std::vector<ModelMotion> comparePanes() const;
+  /// The captured take and the first three models, for the compare view, each model labelled
+  /// with its architecture, name and mean finger error over `window` of the take (the part it
+  /// covers; over its whole result when no window is given or it covers none of it).
+  std::vector<ModelMotion> comparePanes(std::optional<FrameRange> window = {}) const;
   /// Writes the model's result (its range of the take) as BVH.
   Result<Done> saveResult(std::size_t index, const std::filesystem::path& file) const;
   /// The error table: a row per model; columns model, synthesized range, selection.

@@ -30,6 +30,7 @@ TimelineView::TimelineView(QWidget* parent)
     fitted_ = false;
     scale_.startSeconds = double(value) / scale_.pixelsPerSecond;
     scale_ = scale_.clamped(duration_, contentWidth());
+    announceVisibleRange();
     update();
   });
   verticalBar_->hide();
@@ -71,7 +72,16 @@ void TimelineView::setScale(const TimelineScale& scale) {
   fitted_ = false;
   scale_ = scale.clamped(duration_, contentWidth());
   syncScrollBar();
+  announceVisibleRange();
   update();
+}
+
+void TimelineView::announceVisibleRange() {
+  const std::pair<double, double> range{scale_.startSeconds,
+                                        std::min(duration_, scale_.timeAt(contentWidth()))};
+  if (range == announced_) return;
+  announced_ = range;
+  emit visibleRangeChanged(range.first, range.second);
 }
 
 int TimelineView::contentWidth() const {

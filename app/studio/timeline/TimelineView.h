@@ -6,6 +6,7 @@
 #include <QWidget>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 class QScrollBar;
@@ -61,6 +62,9 @@ public:
 
   double playhead() const { return playhead_; }
   double selectionStart() const { return selectionStart_; }
+  /// The time shown, [start, end) in seconds.
+  double visibleStart() const { return announced_.first; }
+  double visibleEnd() const { return announced_.second; }
   double selectionEnd() const { return selectionEnd_; }
   bool hasSelection() const { return selectionEnd_ > selectionStart_; }
 
@@ -78,6 +82,8 @@ signals:
   void seekRequested(double seconds);
   /// [start, end) in seconds; start == end when the selection was cleared.
   void selectionChanged(double startSeconds, double endSeconds);
+  /// The time shown changed (zoom, scroll, resize, a new take): [start, end) in seconds.
+  void visibleRangeChanged(double startSeconds, double endSeconds);
 
 protected:
   void paintEvent(QPaintEvent* event) override;
@@ -89,6 +95,8 @@ protected:
   void wheelEvent(QWheelEvent* event) override;
 
 private:
+  /// Emits visibleRangeChanged when the time shown is not the one last announced.
+  void announceVisibleRange();
   struct Row {
     int top = 0;
     int height = 0;
@@ -110,6 +118,7 @@ private:
   QScrollBar* verticalBar_;
   TimelineScale scale_;
   double duration_ = 0.0;
+  std::pair<double, double> announced_{0.0, 0.0}; ///< the visible range last announced
   double playhead_ = 0.0;
   double selectionStart_ = 0.0;
   double selectionEnd_ = 0.0;

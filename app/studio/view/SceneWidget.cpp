@@ -76,7 +76,8 @@ void SceneWidget::setTake(std::shared_ptr<const LoadedTake> take) {
     }
   }
   poseCharacters(0);
-  camera_ = presetCamera();
+  adjustment_ = {};
+  reframe();
   update();
 }
 
@@ -85,7 +86,9 @@ void SceneWidget::setFrame(std::int64_t frame) {
   frame = std::clamp<std::int64_t>(frame, 0, std::int64_t(take_->motion.frameCount) - 1);
   if (frame == frame_) return;
   poseCharacters(frame);
-  if (preset_ == render::CameraPreset::Follow) camera_ = presetCamera();
+  // Compare panes are framed on the pose too: their hand cameras follow the hands.
+  if (render::followsPose(preset_) || (!compare_.empty() && compareLayout_ != CompareLayout::Bodies))
+    reframe();
   update();
 }
 
@@ -110,9 +113,27 @@ void SceneWidget::setGhosts(std::vector<ModelMotion> ghosts) {
 
 void SceneWidget::setComparePanes(std::vector<ModelMotion> panes) {
   if (panes.size() > 4) panes.resize(4);
-  const bool reframe = panes.empty() != compare_.empty();
+  if (panes.empty() != compare_.empty()) adjustment_ = {};
   compare_ = std::move(panes);
-  if (reframe) camera_ = presetCamera();
+  reframe();
+  update();
+}
+
+void SceneWidget::setCompareLayout(CompareLayout layout) {
+  compareLayout_ = layout;
+  adjustment_ = {};
+  reframe();
+  update();
+}
+
+void SceneWidget::setReferenceGhost(bool on) {
+  referenceGhost_ = on;
+  update();
+}
+
+void SceneWidget::setStabilised(bool on) {
+  options_.stabilised = on;
+  reframe();
   update();
 }
 
@@ -124,7 +145,8 @@ void SceneWidget::setAnnotationLabels(QStringList lines) {
 
 void SceneWidget::setPreset(render::CameraPreset preset) {
   preset_ = preset;
-  camera_ = presetCamera();
+  adjustment_ = {};
+  reframe();
   update();
 }
 
@@ -133,17 +155,63 @@ void SceneWidget::setDrawMode(render::DrawMode mode) {
   update();
 }
 
-render::Camera SceneWidget::presetCamera() const {
-  if (compare_.empty())
-    return render::presetCamera(preset_, scene_,
-                                float(std::max(width(), 1)) / float(std::max(height(), 1)));
-  // Every pane shows the same person (the models change only the fingers), so one camera
-  // framed on the first pane's character, without the partner, serves all and keeps them in
-  // step.
-  const render::Pane pane = render::layoutPanes(render::Layout::Grid, width(), height()).front();
-  render::Scene framed = paneScene(scene_, compare_.front(), frame_);
+std::vector<render::FrameView> SceneWidget::presetViews() const {
+  const int w = std::max(width(), 1), h = std::max(height(), 1);
+  if (compare_.empty()) {
+    return render::presetViews(preset_, scene_, {0, 0, w, h}, options_);
+  }
+  // Every pane shows the same person (the models change only the fingers), so cameras
+  // framed on the captured character, without the partner, serve all and keep them in step.
+  render::Scene framed = scene_;
   framed.characters.resize(std::min<std::size_t>(framed.characters.size(), 1));
-  return render::presetCamera(preset_, framed, float(pane.width) / float(pane.height));
+  std::vector<render::FrameView> views;
+  const auto add = [&](render::CameraPreset preset, const render::Pane& pane, std::size_t scene) {
+    for (render::FrameView view :
+         render::presetViews(preset, framed, pane, options_, compare_[scene].label)) {
+      view.scene = scene;
+      views.push_back(std::move(view));
+    }
+  };
+  const int count = int(compare_.size());
+  if (compareLayout_ == CompareLayout::HandRows) {
+    const std::vector<render::Pane> cells = render::gridPanes(count, 2, w, h);
+    for (int i = 0; i < count; ++i) {
+      add(render::CameraPreset::RightHand, cells[std::size_t(2 * i)], std::size_t(i));
+      add(render::CameraPreset::LeftHand, cells[std::size_t(2 * i + 1)], std::size_t(i));
+    }
+    return views;
+  }
+  const bool handPreset = preset_ == render::CameraPreset::LeftHand ||
+                          preset_ == render::CameraPreset::RightHand ||
+                          preset_ == render::CameraPreset::Hands;
+  const render::CameraPreset preset =
+      compareLayout_ == CompareLayout::Hands ? (handPreset ? preset_ : render::CameraPreset::Hands)
+      : handPreset                           ? render::CameraPreset::Front
+                                             : preset_;
+  const std::vector<render::Pane> panes =
+      count <= 2 ? render::gridPanes(1, count, w, h) : render::gridPanes(2, 2, w, h);
+  for (int i = 0; i < count; ++i)
+    add(preset, panes[std::size_t(i)], std::size_t(i));
+  return views;
+}
+
+void SceneWidget::reframe() {
+  presetViews_ = presetViews();
+}
+
+std::vector<render::FrameView> SceneWidget::views() const {
+  std::vector<render::FrameView> views = presetViews_;
+  for (render::FrameView& view : views) {
+    view.camera = adjustment_.appliedTo(view.camera);
+    // A moved camera is no longer the preset's: say so rather than name the preset.
+    if (compare_.empty() && adjustment_.moved()) view.label = "custom";
+  }
+  return views;
+}
+
+render::Camera SceneWidget::camera() const {
+  const std::vector<render::FrameView> all = views();
+  return all.empty() ? render::Camera{} : all.front().camera;
 }
 
 void SceneWidget::initializeGL() {
@@ -158,6 +226,10 @@ void SceneWidget::initializeGL() {
   glError_ = ready ? QString() : QString::fromStdString(ready.error().text());
 }
 
+void SceneWidget::resizeGL(int, int) {
+  reframe();
+}
+
 void SceneWidget::releaseGL() {
   if (!renderer_->initialized()) return;
   makeCurrent();
@@ -168,7 +240,8 @@ void SceneWidget::releaseGL() {
 }
 
 void SceneWidget::drawFrame(const std::vector<render::Scene>& scenes,
-                         const std::vector<render::Pane>& pixels, int w, int h) {
+                            const std::vector<render::FrameView>& views, qreal ratio, int w,
+                            int h) {
   if (!drawn_ || drawn_->size() != QSize(w, h)) {
     QOpenGLFramebufferObjectFormat format;
     format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
@@ -181,10 +254,13 @@ void SceneWidget::drawFrame(const std::vector<render::Scene>& scenes,
   gl->glClear(GL_COLOR_BUFFER_BIT);
   std::vector<render::PaneDraw> panes;
   std::vector<render::FxaaPass::Region> regions;
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    const render::Pane& p = pixels[i];
-    panes.push_back({&scenes[i], camera_, {p.x, h - p.y - p.height, p.width, p.height}});
-    regions.push_back(render::FxaaPass::characterRegion(scenes[i], camera_, p, h));
+  for (const render::FrameView& view : views) {
+    const auto scaled = [ratio](int v) { return int(std::lround(v * ratio)); };
+    const render::Pane p{scaled(view.area.x), scaled(view.area.y), scaled(view.area.width),
+                         scaled(view.area.height)};
+    const render::Scene& scene = scenes[view.scene];
+    panes.push_back({&scene, view.camera, {p.x, h - p.y - p.height, p.width, p.height}});
+    regions.push_back(render::FxaaPass::characterRegion(scene, view.camera, p, h));
   }
   renderer_->drawFrame(panes);
   // The picture as drawn, then the characters' parts smoothed over it. A blit with the
@@ -202,10 +278,9 @@ void SceneWidget::paintGL() {
   const qreal ratio = devicePixelRatioF();
   const int w = int(std::lround(width() * ratio));
   const int h = int(std::lround(height() * ratio));
-  const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
-  const std::vector<render::Pane> pixels = render::layoutPanes(layout, w, h);
   const std::vector<render::Scene> scenes = paneScenes();
-  if (renderer_->initialized() && glError_.isEmpty()) drawFrame(scenes, pixels, w, h);
+  const std::vector<render::FrameView> drawnViews = views();
+  if (renderer_->initialized() && glError_.isEmpty()) drawFrame(scenes, drawnViews, ratio, w, h);
 
   // A paint device of its own rather than the widget: QWidget::grab() redirects a painter
   // opened on the widget into its pixmap, under the framebuffer image, so the labels would
@@ -220,13 +295,7 @@ void SceneWidget::paintGL() {
                      tr("The 3D view cannot draw: %1").arg(glError_));
     return;
   }
-  const std::vector<render::Pane> panes = render::layoutPanes(layout, width(), height());
-  std::vector<render::SceneView> views;
-  if (compare_.empty()) views.push_back({camera_, std::string(render::cameraPresetName(preset_))});
-  for (const ModelMotion& pane : compare_)
-    views.push_back({camera_, pane.label});
-  for (std::size_t i = 0; i < views.size(); ++i)
-    render::paintPaneOverlay(painter, scenes[i], {panes[i]}, std::span(&views[i], 1));
+  render::paintViewOverlays(painter, scenes, drawnViews);
   paintAnnotationLabels(painter);
 }
 
@@ -254,20 +323,24 @@ void SceneWidget::paintAnnotationLabels(QPainter& painter) const {
 std::vector<render::Scene> SceneWidget::paneScenes() const {
   std::vector<render::Scene> scenes;
   if (compare_.empty()) scenes.push_back(withGhosts(scene_, ghosts_, frame_));
-  for (const ModelMotion& pane : compare_)
-    scenes.push_back(paneScene(scene_, pane, frame_));
+  for (std::size_t i = 0; i < compare_.size(); ++i) {
+    scenes.push_back(paneScene(scene_, compare_[i], frame_));
+    // The captured hands under a model's, so that where they part shows at a glance.
+    if (i > 0 && referenceGhost_ && !scene_.characters.empty() && compare_[i].motion)
+      scenes.back().characters.front().ghosts.push_back(
+          {scene_.characters.front().pose, render::kReferenceGhostColour, "captured",
+           render::kReferenceGhostOpacity});
+  }
   return scenes;
 }
 
 void SceneWidget::hoverAt(QPoint at) {
   std::optional<SceneJoint> picked;
-  const render::Layout layout = compare_.empty() ? render::Layout::Single : render::Layout::Grid;
-  const std::vector<render::Pane> panes = render::layoutPanes(layout, width(), height());
   const std::vector<render::Scene> scenes = paneScenes();
-  for (std::size_t i = 0; take_ && i < std::min(panes.size(), scenes.size()); ++i) {
-    const render::Pane& p = panes[i];
-    if (!QRect(p.x, p.y, p.width, p.height).contains(at)) continue;
-    picked = pickSceneJoint(scenes[i], camera_, p.width, p.height,
+  for (const render::FrameView& view : views()) {
+    const render::Pane& p = view.area;
+    if (!take_ || !QRect(p.x, p.y, p.width, p.height).contains(at)) continue;
+    picked = pickSceneJoint(scenes[view.scene], view.camera, p.width, p.height,
                             glm::vec2(float(at.x() - p.x) + 0.5f, float(at.y() - p.y) + 0.5f));
   }
   // The second character is the partner; it only exists when the take has one.
@@ -304,10 +377,15 @@ void SceneWidget::mouseMoveEvent(QMouseEvent* event) {
   const QPoint delta = now - lastMouse_;
   lastMouse_ = now;
   if (event->buttons() & Qt::LeftButton) {
-    camera_.orbit(-delta.x() * kOrbitDegreesPerPixel, delta.y() * kOrbitDegreesPerPixel);
+    adjustment_.yaw = std::fmod(adjustment_.yaw - delta.x() * kOrbitDegreesPerPixel, 360.0f);
+    // Beyond the pitch limit a drag would pile up turns the camera cannot make.
+    const float base = presetViews_.empty() ? 0.0f : presetViews_.front().camera.pitch;
+    adjustment_.pitch = std::clamp(adjustment_.pitch + delta.y() * kOrbitDegreesPerPixel,
+                                   -89.5f - base, 89.5f - base);
   } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
     const float perPixel = 1.0f / float(std::max(height(), 1));
-    camera_.pan(-delta.x() * perPixel, delta.y() * perPixel);
+    adjustment_.right -= delta.x() * perPixel;
+    adjustment_.up += delta.y() * perPixel;
   } else {
     hoverAt(now);
     return;
@@ -316,7 +394,7 @@ void SceneWidget::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void SceneWidget::wheelEvent(QWheelEvent* event) {
-  camera_.zoom(std::pow(kZoomPerNotch, event->angleDelta().y() / 120.0f));
+  adjustment_.zoom *= std::pow(kZoomPerNotch, event->angleDelta().y() / 120.0f);
   update();
   event->accept();
 }

@@ -17,14 +17,22 @@
 
 namespace twh::studio {
 
+/// How compare mode lays out its panes (captured first, then each model): each pane both
+/// hands (its two halves) or the one hand of a hand camera; rows of panes, one per motion,
+/// with the right hand and the left hand side by side; or whole bodies through the camera
+/// preset chosen for the single view.
+enum class CompareLayout { Hands, HandRows, Bodies };
+
 /// The 3D view: the take's character at the current frame, drawn by the render library's
 /// SceneRenderer. Left drag orbits, right or middle drag pans, the wheel zooms; presets
-/// frame the character (front, side, top, hands, follow). Hovering names the joint under the
-/// cursor (within a few pixels, of either participant) in a tooltip. Drawing follows the
-/// screen's device pixel ratio; labels are painted into the GL frame, so window grabs show
-/// them. GL objects are released when the widget's context goes away (a dock re-parented gets
-/// a new context) and made again on the next initializeGL. A failure to set up GL is shown in
-/// the view, never thrown.
+/// frame the character (front, side, top, hands, left hand, right hand, follow), and what the
+/// mouse did is kept as an adjustment of the preset while presets that follow the pose
+/// (follow, the hand cameras) move with it. Hovering names the joint under the cursor
+/// (within a few pixels, of either participant) in a tooltip. Drawing follows the screen's
+/// device pixel ratio; labels are painted into the GL frame, so window grabs show them. GL
+/// objects are released when the widget's context goes away (a dock re-parented gets a new
+/// context) and made again on the next initializeGL. A failure to set up GL is shown in the
+/// view, never thrown.
 class SceneWidget : public QOpenGLWidget {
   Q_OBJECT
 
@@ -36,16 +44,26 @@ public:
   /// take's partner is the second character, placed by render::placePair at frame 0; such a
   /// take opens in the side view rather than the front one, where one person hides the other.
   void setTake(std::shared_ptr<const LoadedTake> take);
-  const render::Camera& camera() const { return camera_; }
+  /// The camera of the first view (the only one in a single view through one camera).
+  render::Camera camera() const;
+  /// Every view drawn, in widget pixels, with the mouse's adjustment applied.
+  std::vector<render::FrameView> views() const;
   render::CameraPreset preset() const { return preset_; }
+  bool stabilised() const { return options_.stabilised; }
+  /// Whether the mouse has moved the camera away from the preset's.
+  bool cameraAdjusted() const { return adjustment_.moved(); }
   const render::Scene& scene() const { return scene_; }
   /// Models' hands drawn as ghosts over the character (empty: none).
   void setGhosts(std::vector<ModelMotion> ghosts);
-  /// Compare mode: one pane per motion in a 2x2 grid (at most four), each labelled, all
-  /// through the same camera at the same frame, framed for a pane on its one character (a
-  /// partner is left out of the framing); empty goes back to the single view, reframed.
+  /// Compare mode: one pane per motion (at most four; the first is the capture), each
+  /// labelled, all through the same cameras at the same frame, framed on the first pane's
+  /// character (a partner is left out of the framing); opens in the hand views. Empty goes
+  /// back to the single view.
   void setComparePanes(std::vector<ModelMotion> panes);
   const std::vector<ModelMotion>& comparePanes() const { return compare_; }
+  CompareLayout compareLayout() const { return compareLayout_; }
+  /// Whether each model's pane also shows the captured hands, faint, under the model's.
+  bool referenceGhost() const { return referenceGhost_; }
   /// Lines shown in the view's top right corner (the annotation labels under the
   /// playhead, one per tier); empty shows none.
   void setAnnotationLabels(QStringList lines);
@@ -66,11 +84,16 @@ signals:
 
 public slots:
   void setFrame(std::int64_t frame);
+  /// Frames the view with `preset`, forgetting what the mouse did.
   void setPreset(render::CameraPreset preset);
+  void setStabilised(bool on);
+  void setCompareLayout(CompareLayout layout);
+  void setReferenceGhost(bool on);
   void setDrawMode(render::DrawMode mode);
 
 protected:
   void initializeGL() override;
+  void resizeGL(int w, int h) override;
   void paintGL() override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -79,17 +102,20 @@ protected:
 
 private:
   void releaseGL();
-  /// The current preset's camera for the view, or in compare mode for one pane.
-  render::Camera presetCamera() const;
+  /// The preset's views of every pane at the current frame, before the adjustment.
+  std::vector<render::FrameView> presetViews() const;
+  /// Computes the views again (after a change of preset, size, panes or, for presets that
+  /// follow the pose, frame).
+  void reframe();
   /// The scenes of the panes at the current frame, one per pane.
   std::vector<render::Scene> paneScenes() const;
   /// Names the joint nearest widget point `at`, with a tooltip.
   void hoverAt(QPoint at);
   /// Poses the take's character and its partner's at `frame` (each clamped to its motion).
   void poseCharacters(std::int64_t frame);
-  /// Draws the panes into drawn_ and from it into the widget's framebuffer.
-  void drawFrame(const std::vector<render::Scene>& scenes, const std::vector<render::Pane>& pixels,
-                 int w, int h);
+  /// Draws the views into drawn_ and from it into the widget's framebuffer.
+  void drawFrame(const std::vector<render::Scene>& scenes,
+                 const std::vector<render::FrameView>& views, qreal ratio, int w, int h);
   /// The annotation labels in a box at the top right.
   void paintAnnotationLabels(QPainter& painter) const;
 
@@ -99,12 +125,16 @@ private:
   std::unique_ptr<QOpenGLFramebufferObject> drawn_;
   std::unique_ptr<render::FxaaPass> fxaa_;
   render::Scene scene_;
-  render::Camera camera_;
   render::CameraPreset preset_ = render::CameraPreset::Front;
+  render::CameraOptions options_;
+  render::CameraAdjustment adjustment_;
+  std::vector<render::FrameView> presetViews_;
   std::int64_t frame_ = 0;
   render::DyadPlacement placement_;
   std::vector<ModelMotion> ghosts_;
   std::vector<ModelMotion> compare_;
+  CompareLayout compareLayout_ = CompareLayout::Hands;
+  bool referenceGhost_ = true;
   QStringList annotationLabels_;
   QString hoveredJoint_;
   int hoveredCharacter_ = -1;

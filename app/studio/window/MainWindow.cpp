@@ -89,6 +89,10 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
   connect(timeline_, &TimelineView::seekRequested, &transport_, &Transport::seek);
   connect(timeline_, &TimelineView::selectionChanged, &transport_, &Transport::setLoopRange);
   connect(timeline_, &TimelineView::selectionChanged, models_, &ModelsPanel::setSelection);
+  // Compare panes give each model's error over the time shown.
+  connect(timeline_, &TimelineView::visibleRangeChanged, this, [this] {
+    if (compareMode()) viewport_->setComparePanes(comparePanes());
+  });
   connect(models_, &ModelsPanel::resultsChanged, this, &MainWindow::showModelResults);
   connect(browser_, &TakeBrowser::openRequested, this, &MainWindow::openTake);
   connect(&clipExport_, &ClipExportJob::progress, this, [this](int done, int total) {
@@ -263,16 +267,27 @@ void MainWindow::createMenus() {
   view->addActions({zoomIn, zoomOut});
   view->addSeparator();
   QMenu* cameras = view->addMenu(tr("&Camera"));
-  const render::CameraPreset presets[] = {render::CameraPreset::Front, render::CameraPreset::Side,
-                                          render::CameraPreset::Top, render::CameraPreset::Hands,
-                                          render::CameraPreset::Follow};
-  for (int i = 0; i < 5; ++i) {
-    const render::CameraPreset preset = presets[i];
-    auto* a = cameras->addAction(QString::fromUtf8(render::cameraPresetName(preset).data()), this,
+  const std::pair<QString, render::CameraPreset> presets[] = {
+      {tr("&Front"), render::CameraPreset::Front},
+      {tr("&Side"), render::CameraPreset::Side},
+      {tr("&Top"), render::CameraPreset::Top},
+      {tr("&Hands (Both, Side by Side)"), render::CameraPreset::Hands},
+      {tr("F&ollow"), render::CameraPreset::Follow},
+      {tr("&Left Hand"), render::CameraPreset::LeftHand},
+      {tr("&Right Hand"), render::CameraPreset::RightHand}};
+  for (int i = 0; i < int(std::size(presets)); ++i) {
+    const render::CameraPreset preset = presets[i].second;
+    auto* a = cameras->addAction(presets[i].first, this,
                                  [this, preset] { viewport_->setPreset(preset); });
     a->setShortcut(QKeySequence(Qt::Key_1 + i));
     addAction(a);
   }
+  cameras->addSeparator();
+  auto* stabilise = cameras->addAction(tr("&Wrist-Stabilised Hand Cameras"), this,
+                                       [this](bool on) { viewport_->setStabilised(on); });
+  stabilise->setCheckable(true);
+  stabilise->setShortcut(QKeySequence(Qt::Key_W));
+  addAction(stabilise);
   QMenu* modes = view->addMenu(tr("&Draw"));
   auto* modeGroup = new QActionGroup(this);
   const std::pair<QString, render::DrawMode> drawModes[] = {
@@ -291,6 +306,33 @@ void MainWindow::createMenus() {
   compareAction_->setCheckable(true);
   compareAction_->setShortcut(QKeySequence(tr("Ctrl+M")));
   addAction(compareAction_);
+  QMenu* compareLayouts = view->addMenu(tr("Compare &Layout"));
+  auto* compareGroup = new QActionGroup(this);
+  const std::pair<QString, CompareLayout> layouts[] = {
+      {tr("Both &Hands per Pane"), CompareLayout::Hands},
+      {tr("Hand &Rows (Model per Row, Right and Left)"), CompareLayout::HandRows},
+      {tr("&Bodies"), CompareLayout::Bodies}};
+  for (const auto& [name, layout] : layouts) {
+    auto* a = compareLayouts->addAction(name, this, [this, layout = layout] {
+      viewport_->setCompareLayout(layout);
+      if (!compareMode()) setCompareMode(true);
+    });
+    a->setCheckable(true);
+    a->setChecked(layout == CompareLayout::Hands);
+    compareGroup->addAction(a);
+  }
+  auto* reference = view->addAction(tr("Captured Hands under the &Models'"), this,
+                                    [this](bool on) { viewport_->setReferenceGhost(on); });
+  reference->setCheckable(true);
+  reference->setChecked(true);
+  reference->setShortcut(QKeySequence(Qt::Key_R));
+  addAction(reference);
+  auto* cycle = view->addAction(tr("Next &Ghost (One Model, or All)"), this, [this] {
+    ghostChoice_ = ghostChoice_ + 1 >= int(models_->ghosts().size()) ? -1 : ghostChoice_ + 1;
+    showGhosts();
+  });
+  cycle->setShortcut(QKeySequence(Qt::Key_G));
+  addAction(cycle);
   view->addSeparator();
   for (QDockWidget* dock : {browserDock_, inspectorDock_, modelsDock_, timelineDock_})
     view->addAction(dock->toggleViewAction());
@@ -400,7 +442,23 @@ void MainWindow::showTake(std::shared_ptr<const LoadedTake> take) {
 
 void MainWindow::setCompareMode(bool on) {
   compareAction_->setChecked(on);
-  viewport_->setComparePanes(on ? models_->comparePanes() : std::vector<ModelMotion>{});
+  viewport_->setComparePanes(on ? comparePanes() : std::vector<ModelMotion>{});
+}
+
+std::vector<ModelMotion> MainWindow::comparePanes() const {
+  if (!take_) return models_->comparePanes();
+  const FrameRange shown =
+      frameRangeOf(take_->motion, timeline_->visibleStart(), timeline_->visibleEnd());
+  return models_->comparePanes(shown.count > 0 ? std::optional(shown) : std::nullopt);
+}
+
+void MainWindow::showGhosts() {
+  std::vector<ModelMotion> ghosts = models_->ghosts();
+  if (ghostChoice_ >= int(ghosts.size())) ghostChoice_ = ghosts.empty() ? 0 : -1;
+  // One model's hands at a time reads; all of them on one hand is a tangle.
+  if (ghostChoice_ >= 0 && !ghosts.empty())
+    ghosts = {ghosts[std::size_t(ghostChoice_)]};
+  viewport_->setGhosts(std::move(ghosts));
 }
 
 bool MainWindow::compareMode() const {
@@ -408,8 +466,8 @@ bool MainWindow::compareMode() const {
 }
 
 void MainWindow::showModelResults() {
-  viewport_->setGhosts(models_->ghosts());
-  if (compareMode()) viewport_->setComparePanes(models_->comparePanes());
+  showGhosts();
+  if (compareMode()) viewport_->setComparePanes(comparePanes());
   if (!take_) return;
   timeline_->clearTracks();
   addTakeTracks(*timeline_, *take_);

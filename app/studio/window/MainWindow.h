@@ -127,6 +127,10 @@ private:
   void showShortcuts();
   void showAbout();
   void showModelResults();
+  /// The models' ghost hands in the single view: the chosen one, or all (ghostChoice_ -1).
+  void showGhosts();
+  /// The compare panes, each model's error over the time the timeline shows.
+  std::vector<ModelMotion> comparePanes() const;
   void startClipExport(const exporter::ExportSettings& settings);
   void clipExportFinished(const QString& output, const QString& error, bool cancelled);
 
@@ -153,6 +157,7 @@ private:
   ModelsPanel* models_ = nullptr;
   QDockWidget* modelsDock_ = nullptr;
   QAction* compareAction_ = nullptr;
+  int ghostChoice_ = 0; ///< which checked model's ghost the single view shows; -1: all
   QMenu* recentMenu_ = nullptr;
 
   QAction* openAction_ = nullptr;
