@@ -5,6 +5,7 @@
 #include "core/annotations/AnnotationStats.h"
 #include "core/annotations/EafFormat.h"
 #include "core/annotations/TextGridFormat.h"
+#include "core/features/FeatureCsv.h"
 #include "core/takes/TakeScanner.h"
 
 #include <algorithm>
@@ -116,7 +117,13 @@ int runConvert(const std::vector<std::string>& args) {
       wav = fs::path(*given);
     else if (!cmd.has("no-wav"))
       wav = pairedWav(in);
-    auto eaf = writeEaf(out, *document, wav);
+    std::optional<EafMedia> media;
+    if (wav) {
+      auto features = elanFeatureCsv(*wav);
+      if (!features) return failUsage(features.error().text());
+      media = EafMedia{*wav, std::move(*features)};
+    }
+    auto eaf = writeEaf(out, *document, media);
     if (!eaf) return failUsage(eaf.error().text());
     if (wav)
       std::cout << "media " << wav->string() << ", features " << eaf->featuresCsv->string() << "\n";

@@ -10,7 +10,7 @@ add_library(twh_annotation_session STATIC
 )
 set_target_properties(twh_annotation_session PROPERTIES AUTOMOC ON)
 target_include_directories(twh_annotation_session PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(twh_annotation_session PUBLIC twh_annotations Qt6::Gui PRIVATE twh_io)
+target_link_libraries(twh_annotation_session PUBLIC twh_annotations Qt6::Gui PRIVATE twh_features twh_io)
 
 add_library(twh_studio STATIC
   annotations/AnnotationEditor.cpp

@@ -16,4 +16,4 @@ add_library(twh_annotations STATIC
 )
 target_include_directories(twh_annotations PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twh_annotations
-  PRIVATE twh_features twh_io nlohmann_json::nlohmann_json pugixml::pugixml)
+  PRIVATE twh_io nlohmann_json::nlohmann_json pugixml::pugixml)

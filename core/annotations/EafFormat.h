@@ -44,19 +44,23 @@ std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks&
 /// `file://` URL of an absolute path, percent-encoding bytes outside [A-Za-z0-9-._~/].
 std::string fileUrl(const std::filesystem::path& absolutePath);
 
+/// The take's audio an export links: the WAV, named as the media, and the feature CSV
+/// written beside the EAF (elanFeatureCsv makes it: file formats do no feature extraction).
+struct EafMedia {
+  std::filesystem::path wav;
+  std::string featuresCsv; ///< the file's text
+};
+
 /// What writeEaf wrote.
 struct EafExport {
   std::filesystem::path eaf;
-  std::optional<std::filesystem::path> featuresCsv; ///< written when a WAV was given
+  std::optional<std::filesystem::path> featuresCsv; ///< written when media was given
 };
 
-/// Writes `eaf` atomically. With a WAV, names it as the media and writes the GeMAPS
-/// loudness and alpha ratio of the WAV (100 frames a second) to `<eaf stem>.features.csv`
-/// beside the EAF, linked as a secondary file ELAN's time-series viewer reads: the CSV of
-/// writeFeatureCsv with its header line turned into a '#' comment (ELAN reads every other
-/// line as data) and times in seconds with a decimal point (ELAN's "ss.ms" time format).
-/// Refuses, naming the file: an unreadable WAV, a failed write.
+/// Writes `eaf` atomically. With media, names the WAV as the media and first writes the
+/// feature CSV to `<eaf stem>.features.csv` beside the EAF, linked as a secondary file for
+/// ELAN's time-series viewer. Refuses a failed write, naming the file.
 Result<EafExport> writeEaf(const std::filesystem::path& eaf, const AnnotationDocument& document,
-                           const std::optional<std::filesystem::path>& wav);
+                           const std::optional<EafMedia>& media);
 
 } // namespace twh

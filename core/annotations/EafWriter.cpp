@@ -1,7 +1,5 @@
 #include "core/annotations/EafFormat.h"
 #include "core/annotations/TextFile.h"
-#include "core/features/ExtractFeatures.h"
-#include "core/features/FeatureCsv.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,7 +8,6 @@
 #include <map>
 #include <pugixml.hpp>
 #include <set>
-#include <sstream>
 
 namespace twh {
 
@@ -68,26 +65,25 @@ std::string encodedPath(const std::filesystem::path& path) {
   return encoded;
 }
 
-} // namespace
-
-std::string fileUrl(const std::filesystem::path& absolutePath) {
-  return "file://" + encodedPath(absolutePath);
-}
-
-std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks& links) {
-  pugi::xml_document xml;
+/// The XML declaration and the ANNOTATION_DOCUMENT root (EAF 3.0, dated `date`).
+pugi::xml_node appendRoot(pugi::xml_document& xml, const std::string& date) {
   auto declaration = xml.append_child(pugi::node_declaration);
   declaration.append_attribute("version") = "1.0";
   declaration.append_attribute("encoding") = "UTF-8";
   auto root = xml.append_child("ANNOTATION_DOCUMENT");
   root.append_attribute("AUTHOR") = "";
-  root.append_attribute("DATE") = links.date.c_str();
+  root.append_attribute("DATE") = date.c_str();
   root.append_attribute("FORMAT") = "3.0";
   root.append_attribute("VERSION") = "3.0";
   root.append_attribute("xmlns:xsi") = "http://www.w3.org/2001/XMLSchema-instance";
   root.append_attribute("xsi:noNamespaceSchemaLocation") =
       "http://www.mpi.nl/tools/elan/EAFv3.0.xsd";
+  return root;
+}
 
+/// The HEADER with the media and the linked feature CSV, when there are. Returns its
+/// lastUsedAnnotationId PROPERTY, whose value is known only once the tiers are written.
+pugi::xml_node appendHeader(pugi::xml_node root, const EafLinks& links) {
   auto header = root.append_child("HEADER");
   header.append_attribute("MEDIA_FILE") = "";
   header.append_attribute("TIME_UNITS") = "milliseconds";
@@ -107,9 +103,14 @@ std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks&
   }
   auto lastId = header.append_child("PROPERTY");
   lastId.append_attribute("NAME") = "lastUsedAnnotationId";
+  return lastId;
+}
 
-  // Time slots in time order, two per interval: ts ids are assigned after sorting.
-  std::vector<std::pair<std::int64_t, std::size_t>> boundaries; // (time, 2 * flat interval + end)
+/// The TIME_ORDER: two slots per interval, numbered after sorting so that ids follow time.
+/// Returns the slot number of every boundary, at 2 * (interval's index over all tiers) for
+/// its start and one more for its end.
+std::vector<std::size_t> appendTimeOrder(pugi::xml_node root, const AnnotationDocument& document) {
+  std::vector<std::pair<std::int64_t, std::size_t>> boundaries; // (time, boundary)
   for (const Tier& tier : document.tiers())
     for (const Interval& interval : tier.intervals) {
       boundaries.emplace_back(interval.startMs, boundaries.size());
@@ -124,79 +125,107 @@ std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks&
     slot.append_attribute("TIME_SLOT_ID") = idText("ts", i + 1).c_str();
     slot.append_attribute("TIME_VALUE") = static_cast<long long>(boundaries[i].first);
   }
+  return slotOf;
+}
 
-  // One controlled vocabulary per distinct (name, entries); tiers share equal ones.
-  std::set<std::string> cvIds, typeIds{kPlainType, kNoteType}, tierIds;
-  for (const Tier& tier : document.tiers())
-    tierIds.insert(tier.name);
-  std::vector<std::pair<Vocabulary, std::string>>
-      vocabularies; // vocabulary, CV_ID (= its type's id)
-  std::vector<std::string> tierType;
+/// The linguistic types of the tiers: one controlled vocabulary per distinct (name,
+/// entries), shared by the tiers that have equal ones, each with a type of the same id.
+struct TierTypes {
+  std::vector<std::pair<Vocabulary, std::string>> vocabularies; ///< with CV_ID (= type id)
+  std::vector<std::string> ofTier;                              ///< the type id of each tier
+};
+
+TierTypes tierTypes(const AnnotationDocument& document) {
+  TierTypes types;
+  std::set<std::string> cvIds;
   for (const Tier& tier : document.tiers()) {
     if (!tier.vocabulary) {
-      tierType.push_back(kPlainType);
+      types.ofTier.push_back(kPlainType);
       continue;
     }
-    auto same = std::find_if(vocabularies.begin(), vocabularies.end(),
+    auto same = std::find_if(types.vocabularies.begin(), types.vocabularies.end(),
                              [&](const auto& known) { return known.first == *tier.vocabulary; });
-    if (same == vocabularies.end()) {
-      std::string id = claimName(cvIds, tier.vocabulary->name);
-      typeIds.insert(id);
-      vocabularies.emplace_back(*tier.vocabulary, id);
-      same = vocabularies.end() - 1;
+    if (same == types.vocabularies.end()) {
+      types.vocabularies.emplace_back(*tier.vocabulary, claimName(cvIds, tier.vocabulary->name));
+      same = types.vocabularies.end() - 1;
     }
-    tierType.push_back(same->second);
+    types.ofTier.push_back(same->second);
   }
+  return types;
+}
 
-  std::size_t annotationId = 0, flat = 0;
-  bool anyNotes = false;
-  for (std::size_t t = 0; t < document.tiers().size(); ++t) {
-    const Tier& tier = document.tiers()[t];
-    auto element = root.append_child("TIER");
-    element.append_attribute("LINGUISTIC_TYPE_REF") = tierType[t].c_str();
+/// Writes the TIERs, numbering annotations a1, a2, ... across them.
+class TierWriter {
+public:
+  TierWriter(pugi::xml_node root, const std::vector<std::size_t>& slotOf)
+      : root_(root), slotOf_(slotOf) {}
+
+  /// A TIER of ALIGNABLE_ANNOTATIONs on the intervals' time slots; then, when the tier has
+  /// notes, its "<name> notes" tier (a name no tier in `taken` has).
+  void append(const Tier& tier, const std::string& type, std::set<std::string>& taken) {
+    auto element = root_.append_child("TIER");
+    element.append_attribute("LINGUISTIC_TYPE_REF") = type.c_str();
     if (!tier.participant.empty())
       element.append_attribute("PARTICIPANT") = tier.participant.c_str();
     element.append_attribute("TIER_ID") = tier.name.c_str();
-    const std::size_t firstId = annotationId + 1;
+    const std::size_t firstId = lastId_ + 1;
     for (const Interval& interval : tier.intervals) {
       auto alignable = element.append_child("ANNOTATION").append_child("ALIGNABLE_ANNOTATION");
-      alignable.append_attribute("ANNOTATION_ID") = idText("a", ++annotationId).c_str();
+      alignable.append_attribute("ANNOTATION_ID") = idText("a", ++lastId_).c_str();
       if (tier.vocabulary && !interval.label.empty()) {
         const auto& entries = tier.vocabulary->entries;
         const auto entry =
             std::find(entries.begin(), entries.end(), interval.label) - entries.begin();
         alignable.append_attribute("CVE_REF") = idText("cveid", entry).c_str();
       }
-      alignable.append_attribute("TIME_SLOT_REF1") = idText("ts", slotOf[2 * flat]).c_str();
-      alignable.append_attribute("TIME_SLOT_REF2") = idText("ts", slotOf[2 * flat + 1]).c_str();
+      alignable.append_attribute("TIME_SLOT_REF1") = idText("ts", slotOf_[2 * flat_]).c_str();
+      alignable.append_attribute("TIME_SLOT_REF2") = idText("ts", slotOf_[2 * flat_ + 1]).c_str();
       alignable.append_child("ANNOTATION_VALUE").text() = interval.label.c_str();
-      ++flat;
+      ++flat_;
     }
     const bool hasNotes =
         std::any_of(tier.intervals.begin(), tier.intervals.end(),
                     [](const Interval& interval) { return !interval.note.empty(); });
-    if (!hasNotes) continue;
-    anyNotes = true;
-    auto notes = root.append_child("TIER");
+    if (hasNotes) appendNotes(tier, claimName(taken, tier.name + " notes"), firstId);
+  }
+
+  std::size_t lastId() const { return lastId_; }
+  bool anyNotes() const { return anyNotes_; }
+
+private:
+  /// The notes as REF_ANNOTATIONs, each pointing to its interval's annotation (the tier's
+  /// first is `firstId`), on a tier symbolically associated with the tier.
+  void appendNotes(const Tier& tier, const std::string& name, std::size_t firstId) {
+    anyNotes_ = true;
+    auto notes = root_.append_child("TIER");
     notes.append_attribute("LINGUISTIC_TYPE_REF") = kNoteType;
     notes.append_attribute("PARENT_REF") = tier.name.c_str();
     if (!tier.participant.empty()) notes.append_attribute("PARTICIPANT") = tier.participant.c_str();
-    notes.append_attribute("TIER_ID") = claimName(tierIds, tier.name + " notes").c_str();
+    notes.append_attribute("TIER_ID") = name.c_str();
     for (std::size_t i = 0; i < tier.intervals.size(); ++i) {
       if (tier.intervals[i].note.empty()) continue;
       auto ref = notes.append_child("ANNOTATION").append_child("REF_ANNOTATION");
-      ref.append_attribute("ANNOTATION_ID") = idText("a", ++annotationId).c_str();
+      ref.append_attribute("ANNOTATION_ID") = idText("a", ++lastId_).c_str();
       ref.append_attribute("ANNOTATION_REF") = idText("a", firstId + i).c_str();
       ref.append_child("ANNOTATION_VALUE").text() = tier.intervals[i].note.c_str();
     }
   }
-  lastId.text() = static_cast<unsigned long long>(annotationId);
 
+  pugi::xml_node root_;
+  const std::vector<std::size_t>& slotOf_;
+  std::size_t lastId_ = 0;
+  std::size_t flat_ = 0; ///< index of the next interval over all tiers
+  bool anyNotes_ = false;
+};
+
+/// The LINGUISTIC_TYPEs (plain, one per vocabulary, and the note type when there are
+/// notes), the LANGUAGE of the vocabularies and the notes' CONSTRAINT, in the schema's order.
+void appendTypes(pugi::xml_node root, const TierTypes& types, bool anyNotes) {
   auto plain = root.append_child("LINGUISTIC_TYPE");
   plain.append_attribute("GRAPHIC_REFERENCES") = "false";
   plain.append_attribute("LINGUISTIC_TYPE_ID") = kPlainType;
   plain.append_attribute("TIME_ALIGNABLE") = "true";
-  for (const auto& [vocabulary, id] : vocabularies) {
+  for (const auto& [vocabulary, id] : types.vocabularies) {
     auto type = root.append_child("LINGUISTIC_TYPE");
     type.append_attribute("CONTROLLED_VOCABULARY_REF") = id.c_str();
     type.append_attribute("GRAPHIC_REFERENCES") = "false";
@@ -219,7 +248,11 @@ std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks&
     constraint.append_attribute("DESCRIPTION") = "1-1 association with a parent annotation";
     constraint.append_attribute("STEREOTYPE") = "Symbolic_Association";
   }
-  for (const auto& [vocabulary, id] : vocabularies) {
+}
+
+/// A CONTROLLED_VOCABULARY per vocabulary, its entries cveid0, cveid1, ... in order.
+void appendVocabularies(pugi::xml_node root, const TierTypes& types) {
+  for (const auto& [vocabulary, id] : types.vocabularies) {
     auto cv = root.append_child("CONTROLLED_VOCABULARY");
     cv.append_attribute("CV_ID") = id.c_str();
     for (std::size_t e = 0; e < vocabulary.entries.size(); ++e) {
@@ -230,6 +263,46 @@ std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks&
       value.text() = vocabulary.entries[e].c_str();
     }
   }
+}
+
+/// The links to the WAV and the feature CSV beside `eaf`: absolute URLs, and relative ones
+/// from the EAF's folder, starting "./" or "../".
+EafLinks mediaLinks(const std::filesystem::path& eaf, const std::filesystem::path& wav,
+                    const std::filesystem::path& csv) {
+  EafLinks links;
+  const auto folder = std::filesystem::absolute(eaf).parent_path();
+  const auto absoluteWav = std::filesystem::absolute(wav).lexically_normal();
+  links.mediaUrl = fileUrl(absoluteWav);
+  const auto relativeWav = absoluteWav.lexically_relative(folder);
+  links.relativeMediaUrl = encodedPath(relativeWav);
+  if (!links.relativeMediaUrl.starts_with("."))
+    links.relativeMediaUrl = "./" + links.relativeMediaUrl;
+  links.featuresUrl = fileUrl(std::filesystem::absolute(csv).lexically_normal());
+  links.relativeFeaturesUrl = "./" + encodedPath(csv.filename());
+  return links;
+}
+
+} // namespace
+
+std::string fileUrl(const std::filesystem::path& absolutePath) {
+  return "file://" + encodedPath(absolutePath);
+}
+
+std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks& links) {
+  pugi::xml_document xml;
+  auto root = appendRoot(xml, links.date);
+  auto lastId = appendHeader(root, links);
+  const std::vector<std::size_t> slotOf = appendTimeOrder(root, document);
+  const TierTypes types = tierTypes(document);
+  std::set<std::string> tierNames; // note tiers get names no tier has
+  for (const Tier& tier : document.tiers())
+    tierNames.insert(tier.name);
+  TierWriter tiers(root, slotOf);
+  for (std::size_t t = 0; t < document.tiers().size(); ++t)
+    tiers.append(document.tiers()[t], types.ofTier[t], tierNames);
+  lastId.text() = static_cast<unsigned long long>(tiers.lastId());
+  appendTypes(root, types, tiers.anyNotes());
+  appendVocabularies(root, types);
 
   StringWriter out;
   xml.save(out, "    ", pugi::format_default, pugi::encoding_utf8);
@@ -237,30 +310,18 @@ std::string annotationsToEaf(const AnnotationDocument& document, const EafLinks&
 }
 
 Result<EafExport> writeEaf(const std::filesystem::path& eaf, const AnnotationDocument& document,
-                           const std::optional<std::filesystem::path>& wav) {
+                           const std::optional<EafMedia>& media) {
   EafLinks links;
-  links.date = utcNow();
   EafExport written{eaf, std::nullopt};
-  const auto folder = std::filesystem::absolute(eaf).parent_path();
-  if (wav) {
-    auto track = extractFeatures(*wav);
-    if (!track) return track.error();
+  if (media) {
     auto csvPath = eaf;
     csvPath.replace_extension(".features.csv");
-    std::ostringstream csv;
-    csv << '#'; // ELAN reads every line not starting with '#' as data, the header too
-    writeFeatureCsv(csv, *track);
-    if (auto saved = writeTextFileAtomically(csvPath, csv.str()); !saved) return saved.error();
+    if (auto saved = writeTextFileAtomically(csvPath, media->featuresCsv); !saved)
+      return saved.error();
     written.featuresCsv = csvPath;
-    const auto absoluteWav = std::filesystem::absolute(*wav).lexically_normal();
-    links.mediaUrl = fileUrl(absoluteWav);
-    const auto relativeWav = absoluteWav.lexically_relative(folder);
-    links.relativeMediaUrl = encodedPath(relativeWav);
-    if (!links.relativeMediaUrl.starts_with("."))
-      links.relativeMediaUrl = "./" + links.relativeMediaUrl;
-    links.featuresUrl = fileUrl(std::filesystem::absolute(csvPath).lexically_normal());
-    links.relativeFeaturesUrl = "./" + encodedPath(csvPath.filename());
+    links = mediaLinks(eaf, media->wav, csvPath);
   }
+  links.date = utcNow();
   if (auto saved = writeTextFileAtomically(eaf, annotationsToEaf(document, links)); !saved)
     return saved.error();
   return written;

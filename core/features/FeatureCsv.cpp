@@ -1,5 +1,6 @@
 #include "core/features/FeatureCsv.h"
 
+#include "core/features/ExtractFeatures.h"
 #include "core/io/AtomicFile.h"
 
 #include <algorithm>
@@ -44,6 +45,14 @@ Result<Done> writeFeatureCsvFile(const std::filesystem::path& file, const Featur
   if (!out) return out.error();
   writeCsv(track, [&](const std::string& text) { out->write(text); });
   return out->commit();
+}
+
+Result<std::string> elanFeatureCsv(const std::filesystem::path& wav) {
+  auto track = extractFeatures(wav);
+  if (!track) return track.error();
+  std::string csv = "#"; // ELAN reads every line not starting with '#' as data, the header too
+  writeCsv(*track, [&](const std::string& text) { csv += text; });
+  return csv;
 }
 
 } // namespace twh

@@ -5,6 +5,7 @@
 #include "core/annotations/AnnotationJson.h"
 #include "core/annotations/EafFormat.h"
 #include "core/annotations/TextGridFormat.h"
+#include "core/features/FeatureCsv.h"
 #include "core/io/AtomicFile.h"
 
 #include <QDateTime>
@@ -206,7 +207,13 @@ Result<Done> AnnotationSession::exportTo(const std::filesystem::path& file,
                                          const std::optional<std::filesystem::path>& wav) {
   const std::string extension = lowerExtension(file);
   if (extension == ".eaf") {
-    auto written = writeEaf(file, document_, wav);
+    std::optional<EafMedia> media;
+    if (wav) {
+      auto features = elanFeatureCsv(*wav);
+      if (!features) return features.error();
+      media = EafMedia{*wav, std::move(*features)};
+    }
+    auto written = writeEaf(file, document_, media);
     if (!written) return written.error();
     return Done{};
   }

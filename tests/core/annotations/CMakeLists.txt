@@ -6,4 +6,4 @@ twh_add_test(test_annotations
     test_json.cpp
     test_model.cpp
     test_textgrid.cpp
-  LIBS twh_annotations twh_takes)
+  LIBS twh_annotations twh_features twh_takes)

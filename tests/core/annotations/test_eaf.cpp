@@ -1,5 +1,6 @@
 #include "AnnotationSamples.h"
 #include "core/annotations/EafFormat.h"
+#include "core/features/FeatureCsv.h"
 #include "core/takes/DemoTakeGenerator.h"
 
 #include <catch2/catch.hpp>
@@ -77,7 +78,9 @@ TEST_CASE(
   REQUIRE(take);
   const fs::path eaf = dir / "out" / "take1.eaf";
   fs::create_directories(eaf.parent_path());
-  auto written = writeEaf(eaf, test::richDocument(), take->wav);
+  auto features = elanFeatureCsv(take->wav);
+  REQUIRE(features);
+  auto written = writeEaf(eaf, test::richDocument(), EafMedia{take->wav, *features});
   REQUIRE(written);
   REQUIRE(written->featuresCsv);
   CHECK(*written->featuresCsv == dir / "out" / "take1.features.csv");
@@ -121,9 +124,9 @@ TEST_CASE(
 
 TEST_CASE("a missing WAV is refused and nothing is written") {
   test::ScratchDir dir;
-  auto written = writeEaf(dir / "x.eaf", test::richDocument(), dir / "missing.wav");
-  REQUIRE_FALSE(written);
-  CHECK_THAT(written.error().text(), Catch::Contains("missing.wav"));
+  auto features = elanFeatureCsv(dir / "missing.wav"); // what writeEaf's callers call first
+  REQUIRE_FALSE(features);
+  CHECK_THAT(features.error().text(), Catch::Contains("missing.wav"));
   CHECK(fs::is_empty(dir.path()));
 }
 
