@@ -37,6 +37,19 @@ struct RawAnnotation {
   std::string value;
 };
 
+/// A tier's alignable annotations in file order, and the chains their boundaries form
+/// (slot -> next slot, slot -> previous slot), along which unaligned times are resolved.
+struct RawTier {
+  std::vector<RawAnnotation> annotations;
+  std::unordered_map<std::string, std::string> previous, next;
+};
+
+/// What reading a tier set aside or changed, counted for the import's report.
+struct TierReport {
+  std::size_t unresolved = 0, empty = 0, overlapping = 0, invalid = 0, interpolated = 0;
+  std::vector<std::string> outside; ///< labels added to the vocabulary
+};
+
 class EafParser {
 public:
   EafParser(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {
@@ -62,7 +75,29 @@ private:
   void readVocabularies(const pugi::xml_node& root);
   std::optional<Vocabulary> vocabularyFor(const std::string& cvId, const std::string& language,
                                           const std::string& tierName);
+  /// Reads a tier of time-aligned annotations into the document (true), or reports why it
+  /// is skipped (false; a note tier is left for readNotes).
   Result<bool> readTier(const pugi::xml_node& tier);
+  // readTier's steps.
+  /// The tier's type when its annotations become intervals; else nullptr, the tier
+  /// reported as skipped (unless it is a note tier).
+  const LinguisticType* intervalType(const pugi::xml_node& tier, const std::string& name,
+                                     std::size_t annotationCount);
+  /// The ALIGNABLE_ANNOTATIONs; refuses a reference to a time slot TIME_ORDER lacks.
+  Result<RawTier> readAnnotations(const pugi::xml_node& tier, const std::string& name) const;
+  /// The tier without intervals: a name not yet taken, participant and vocabulary; the
+  /// renaming and a dependency left behind reported.
+  Tier emptyTier(const pugi::xml_node& tier, const std::string& name, const LinguisticType& type);
+  /// The intervals with their annotation ids, in start order; the unresolved, empty and
+  /// invalid ones counted instead.
+  std::vector<std::pair<Interval, std::string>> resolveIntervals(const RawTier& raw,
+                                                                 TierReport& report) const;
+  /// Adds the intervals that do not overlap an earlier one to `tier`, and labels outside its
+  /// vocabulary to the vocabulary; returns the ids of those kept.
+  std::vector<std::string> keepIntervals(Tier& tier,
+                                         std::vector<std::pair<Interval, std::string>> intervals,
+                                         TierReport& report);
+  void reportTier(const std::string& tierName, const TierReport& report);
   std::optional<std::int64_t>
   resolve(const std::string& slot, const std::unordered_map<std::string, std::string>& previous,
           const std::unordered_map<std::string, std::string>& next) const;
@@ -207,35 +242,34 @@ EafParser::resolve(const std::string& slot,
   return *from + (*to - *from) * std::int64_t(stepsBack) / std::int64_t(stepsBack + stepsForward);
 }
 
-Result<bool> EafParser::readTier(const pugi::xml_node& element) {
-  const std::string name = element.attribute("TIER_ID").value();
+const LinguisticType* EafParser::intervalType(const pugi::xml_node& element,
+                                              const std::string& name,
+                                              std::size_t annotationCount) {
   const std::string typeId = element.attribute("LINGUISTIC_TYPE_REF").value();
   const std::string parent = element.attribute("PARENT_REF").value();
   const auto type = types_.find(typeId);
-  const std::size_t annotationCount = std::size_t(
-      std::distance(element.children("ANNOTATION").begin(), element.children("ANNOTATION").end()));
   if (type == types_.end()) {
     result_.skipped.push_back("tier '" + name + "': its LINGUISTIC_TYPE '" + typeId +
                               "' is not in the file (" + std::to_string(annotationCount) +
                               " annotations)");
-    return false;
+    return nullptr;
   }
   if (!type->second.timeAlignable || element.child("ANNOTATION").child("REF_ANNOTATION")) {
     if (typeId == "twh-note" && type->second.constraint == "Symbolic_Association")
-      return false; // read later
+      return nullptr; // read later
     const std::string constraint =
         type->second.constraint.empty() ? "not time-alignable" : type->second.constraint;
     result_.skipped.push_back("tier '" + name + "' (" + constraint +
                               (parent.empty() ? "" : " of '" + parent + "'") +
                               "): " + std::to_string(annotationCount) + " reference annotations");
-    return false;
+    return nullptr;
   }
-  if (annotationCount > kMaxIntervalsPerTier)
-    return fail(element, "tier '" + name + "' has " + std::to_string(annotationCount) +
-                             " annotations, more than " + std::to_string(kMaxIntervalsPerTier));
+  return &type->second;
+}
 
-  std::vector<RawAnnotation> raw;
-  std::unordered_map<std::string, std::string> previous, next;
+Result<RawTier> EafParser::readAnnotations(const pugi::xml_node& element,
+                                           const std::string& name) const {
+  RawTier raw;
   for (const auto& annotation : element.children("ANNOTATION")) {
     const auto alignable = annotation.child("ALIGNABLE_ANNOTATION");
     if (!alignable) continue;
@@ -248,11 +282,15 @@ Result<bool> EafParser::readTier(const pugi::xml_node& element) {
         return fail(alignable, "annotation " + item.id + " on tier '" + name +
                                    "' refers to time slot '" + *slot +
                                    "', which TIME_ORDER does not define");
-    next[item.slot1] = item.slot2;
-    previous[item.slot2] = item.slot1;
-    raw.push_back(std::move(item));
+    raw.next[item.slot1] = item.slot2;
+    raw.previous[item.slot2] = item.slot1;
+    raw.annotations.push_back(std::move(item));
   }
+  return raw;
+}
 
+Tier EafParser::emptyTier(const pugi::xml_node& element, const std::string& name,
+                          const LinguisticType& type) {
   Tier tier;
   tier.name = name;
   for (int n = 2; result_.document.findTier(tier.name); ++n)
@@ -260,72 +298,104 @@ Result<bool> EafParser::readTier(const pugi::xml_node& element) {
   if (tier.name != name)
     result_.adjusted.push_back("tier '" + name + "' renamed '" + tier.name + "' (name used twice)");
   tier.participant = element.attribute("PARTICIPANT").value();
-  if (!type->second.vocabulary.empty())
+  if (!type.vocabulary.empty())
     tier.vocabulary =
-        vocabularyFor(type->second.vocabulary, element.attribute("LANG_REF").value(), tier.name);
+        vocabularyFor(type.vocabulary, element.attribute("LANG_REF").value(), tier.name);
+  const std::string parent = element.attribute("PARENT_REF").value();
   if (!parent.empty())
-    result_.adjusted.push_back(
-        "tier '" + tier.name + "' imported as an independent tier (it was " +
-        (type->second.constraint.empty() ? "dependent" : type->second.constraint) + " of '" +
-        parent + "')");
+    result_.adjusted.push_back("tier '" + tier.name + "' imported as an independent tier (it was " +
+                               (type.constraint.empty() ? "dependent" : type.constraint) + " of '" +
+                               parent + "')");
+  return tier;
+}
 
-  std::size_t unresolved = 0, empty = 0, interpolated = 0, invalid = 0;
+std::vector<std::pair<Interval, std::string>>
+EafParser::resolveIntervals(const RawTier& raw, TierReport& report) const {
   std::vector<std::pair<Interval, std::string>> intervals;
-  for (const auto& item : raw) {
-    const auto start = resolve(item.slot1, previous, next),
-               end = resolve(item.slot2, previous, next);
+  for (const auto& item : raw.annotations) {
+    const auto start = resolve(item.slot1, raw.previous, raw.next),
+               end = resolve(item.slot2, raw.previous, raw.next);
     if (!start || !end) {
-      ++unresolved;
+      ++report.unresolved;
       continue;
     }
     if (*end <= *start) {
-      ++empty;
+      ++report.empty;
       continue;
     }
-    if (!slots_[item.slot1] || !slots_[item.slot2]) ++interpolated;
+    if (!slots_.at(item.slot1) || !slots_.at(item.slot2)) ++report.interpolated;
     Interval interval{*start, *end, item.value, {}};
     if (!validateInterval(interval).empty()) {
-      ++invalid;
+      ++report.invalid;
       continue;
     }
     intervals.emplace_back(std::move(interval), item.id);
   }
   std::stable_sort(intervals.begin(), intervals.end(),
                    [](const auto& a, const auto& b) { return a.first.startMs < b.first.startMs; });
-  std::vector<std::string> outside;
-  std::size_t overlapping = 0;
+  return intervals;
+}
+
+std::vector<std::string>
+EafParser::keepIntervals(Tier& tier, std::vector<std::pair<Interval, std::string>> intervals,
+                         TierReport& report) {
   std::vector<std::string> keptIds;
   for (auto& [interval, id] : intervals) {
     if (!tier.intervals.empty() && interval.startMs < tier.intervals.back().endMs) {
-      ++overlapping;
+      ++report.overlapping;
       continue;
     }
     if (tier.vocabulary && !interval.label.empty() && !tier.vocabulary->contains(interval.label)) {
       tier.vocabulary->entries.push_back(interval.label);
-      outside.push_back(interval.label);
+      report.outside.push_back(interval.label);
     }
     tier.intervals.push_back(std::move(interval));
     keptIds.push_back(id);
   }
-  auto report = [&](std::vector<std::string>& list, std::size_t count, const std::string& what) {
-    if (count) list.push_back("tier '" + tier.name + "': " + std::to_string(count) + " " + what);
+  return keptIds;
+}
+
+void EafParser::reportTier(const std::string& tierName, const TierReport& report) {
+  auto add = [&](std::vector<std::string>& list, std::size_t count, const std::string& what) {
+    if (count) list.push_back("tier '" + tierName + "': " + std::to_string(count) + " " + what);
   };
-  report(result_.skipped, unresolved, "annotations whose unaligned times could not be resolved");
-  report(result_.skipped, empty, "annotations of zero or negative duration");
-  report(result_.skipped, overlapping, "annotations overlapping an earlier one");
-  report(result_.skipped, invalid, "annotations with unusable text or times");
-  report(result_.adjusted, interpolated,
-         "annotations with unaligned boundaries, spread evenly between aligned ones");
-  if (!outside.empty()) {
+  add(result_.skipped, report.unresolved,
+      "annotations whose unaligned times could not be resolved");
+  add(result_.skipped, report.empty, "annotations of zero or negative duration");
+  add(result_.skipped, report.overlapping, "annotations overlapping an earlier one");
+  add(result_.skipped, report.invalid, "annotations with unusable text or times");
+  add(result_.adjusted, report.interpolated,
+      "annotations with unaligned boundaries, spread evenly between aligned ones");
+  if (!report.outside.empty()) {
     std::string list;
-    for (const auto& label : outside)
+    for (const auto& label : report.outside)
       list += (list.empty() ? "'" : ", '") + label + "'";
-    result_.adjusted.push_back("tier '" + tier.name +
+    result_.adjusted.push_back("tier '" + tierName +
                                "': labels outside its vocabulary added to it: " + list);
   }
+}
+
+Result<bool> EafParser::readTier(const pugi::xml_node& element) {
+  const std::string name = element.attribute("TIER_ID").value();
+  const std::size_t annotationCount = std::size_t(
+      std::distance(element.children("ANNOTATION").begin(), element.children("ANNOTATION").end()));
+  const LinguisticType* type = intervalType(element, name, annotationCount);
+  if (!type) return false;
+  if (annotationCount > kMaxIntervalsPerTier)
+    return fail(element, "tier '" + name + "' has " + std::to_string(annotationCount) +
+                             " annotations, more than " + std::to_string(kMaxIntervalsPerTier));
+  auto raw = readAnnotations(element, name);
+  if (!raw) return raw.error();
+
+  Tier tier = emptyTier(element, name, *type);
+  TierReport report;
+  const std::vector<std::string> keptIds =
+      keepIntervals(tier, resolveIntervals(*raw, report), report);
+  reportTier(tier.name, report);
 
   auto added = result_.document.addTier(std::move(tier));
   if (!added) return fail(element, added.error().message);
+  // Remember where each kept annotation went, for the notes that refer to it.
   const auto& kept = result_.document.tier(*added).intervals;
   for (std::size_t i = 0; i < kept.size(); ++i)
     imported_[keptIds[i]] = {*added, kept[i].startMs};
