@@ -49,6 +49,33 @@ public:
   Result<FingerSynthesizer> run();
 
 private:
+  // run's steps, in order.
+  /// The model (with the fingertip loss when asked for), its history, batches per epoch.
+  Result<Done> createModel();
+  /// A fresh position, or the checkpoint's when resuming.
+  Result<Done> startPosition();
+  /// Every rank starts from rank 0's parameters, and gradients are summed every step.
+  Result<Done> joinDataParallel();
+  /// The epoch's batches from the position on; their count, or nullopt when maxSteps stops
+  /// the run within the epoch.
+  Result<std::optional<std::size_t>> trainEpoch();
+  /// One optimiser step on this rank's slice of the global batch `windows`; then progress
+  /// and, every checkpointMinutes, the checkpoint.
+  Result<Done> trainStep(const std::vector<std::size_t>& group, std::span<const Window> windows,
+                         std::size_t batch, std::vector<std::optional<PreparedTake>>& prepared);
+  /// Validation, the best parameters so far, the losses recorded, the checkpoint.
+  Result<Done> finishEpoch(std::size_t batches);
+  void restoreBestParameters();
+  /// The training summary the model file records.
+  Json summary() const;
+
+  FingerModel& model() const { return *result_.model; }
+  /// Throughput over the training steps after this run's first (which warms up
+  /// allocations): batch assembly, forward, backward, gradient sum and Adam.
+  double framesPerSecond() const;
+  double communicated() const; ///< seconds in collectives over those steps
+  void report(std::size_t batch, double trainLoss, double validation, bool epochDone) const;
+
   Result<TakeFrames> load(std::size_t take) const {
     return cache_.load(takes_[take].bvh, takes_[take].wav);
   }
@@ -69,11 +96,12 @@ private:
   Json dataJson() const;
   CheckpointIdentity identity() const { return {optionsJson(), dataJson()}; }
   /// Saves the checkpoint (rank 0, when asked for), with the seconds trained so far.
-  Result<Done> saveCheckpoint(TrainingPosition position, FingerModel& model,
-                              const std::vector<std::vector<float>>& bestParameters) const {
+  Result<Done> saveCheckpoint() const {
     if (options_.checkpoint.empty() || rank_ != 0) return Done{};
+    TrainingPosition position = position_;
     position.seconds += secondsSince(started_);
-    return saveTrainingCheckpoint(options_.checkpoint, identity(), position, model, bestParameters);
+    return saveTrainingCheckpoint(options_.checkpoint, identity(), position, model(),
+                                  bestParameters_);
   }
   Result<Done> communicate(Result<Done> done) {
     if (!done && !commError_) commError_ = done.error();
@@ -96,6 +124,15 @@ private:
   FingerSynthesizer result_;
   std::optional<Error> commError_;
   Clock::time_point started_;
+
+  // The run's state.
+  Json fingertipLoss_; ///< what enableFingertipLoss recorded; null without it
+  std::size_t batchesPerEpoch_ = 0;
+  TrainingPosition position_;
+  std::vector<std::vector<float>> bestParameters_;
+  std::size_t stepsAtStart_ = 0; ///< steps a resumed run had done already
+  double framesTrained_ = 0.0, stepSeconds_ = 0.0, commAtFirstStep_ = 0.0;
+  Clock::time_point lastCheckpoint_;
 };
 
 Result<PreparedTake> Trainer::prepare(std::size_t take) const {
@@ -278,208 +315,235 @@ Json Trainer::dataJson() const {
           {"normalisation_fnv1a", checksumHex(hash)}};
 }
 
-Result<FingerSynthesizer> Trainer::run() {
-  started_ = Clock::now();
-  const auto started = started_;
-  random_.seed(options_.seed);
-  if (auto done = splitAndNormalise(); !done) return done.error();
-
+Result<Done> Trainer::createModel() {
   result_.model = createFingerModel(spec_, options_.seed);
-  FingerModel& model = *result_.model;
-  Json fingertipLoss;
   if (options_.ikWeight > 0.0) {
-    auto enabled = enableFingertipLoss(model, options_.ikWeight, takes_[train_.front()].bvh,
+    auto enabled = enableFingertipLoss(model(), options_.ikWeight, takes_[train_.front()].bvh,
                                        result_.axes, result_.outputs);
     if (!enabled) return enabled.error();
-    fingertipLoss = std::move(*enabled);
+    fingertipLoss_ = std::move(*enabled);
   }
-  history_ = model.historyFrames();
+  history_ = model().historyFrames();
   const auto steps = std::size_t(spec_.trainSteps), batchSize = std::size_t(spec_.batchSize);
-  std::size_t batchesPerEpoch = 0;
+  std::size_t windowCount = 0;
   for (std::size_t t : train_)
-    batchesPerEpoch += frameCount_[t] / steps;
-  batchesPerEpoch = std::max<std::size_t>(1, (batchesPerEpoch + batchSize - 1) / batchSize);
+    windowCount += frameCount_[t] / steps;
+  batchesPerEpoch_ = std::max<std::size_t>(1, (windowCount + batchSize - 1) / batchSize);
+  return Done{};
+}
 
-  TrainingPosition position;
-  position.warmupEpochs = std::max(1, options_.epochs / 2);
-  position.epochRandom = randomText(random_);
-  std::vector<std::vector<float>> bestParameters;
-  if (options_.resume) {
-    if (auto done = resumeTrainingCheckpoint(options_.checkpoint, identity(), options_.epochs,
-                                             position, random_, model, bestParameters);
-        !done)
-      return done.error();
-    note("resuming at epoch " + std::to_string(position.epoch) + ", batch " +
-         std::to_string(position.batch) + ", step " + std::to_string(position.steps));
-  }
+Result<Done> Trainer::startPosition() {
+  position_.warmupEpochs = std::max(1, options_.epochs / 2);
+  position_.epochRandom = randomText(random_);
+  if (!options_.resume) return Done{};
+  if (auto done = resumeTrainingCheckpoint(options_.checkpoint, identity(), options_.epochs,
+                                           position_, random_, model(), bestParameters_);
+      !done)
+    return done.error();
+  note("resuming at epoch " + std::to_string(position_.epoch) + ", batch " +
+       std::to_string(position_.batch) + ", step " + std::to_string(position_.steps));
+  return Done{};
+}
+
+/// The parameters or gradients as the spans DataParallel's collectives take.
+std::vector<std::span<float>> spans(const std::vector<ParameterView>& views) {
+  std::vector<std::span<float>> out;
+  for (const ParameterView& v : views)
+    out.emplace_back(v.data, v.count);
+  return out;
+}
+
+Result<Done> Trainer::joinDataParallel() {
   DataParallel* parallel = options_.parallel;
-  if (parallel) {
-    std::vector<std::span<float>> views;
-    for (const ParameterView& p : model.parameters())
-      views.emplace_back(p.data, p.count);
-    if (auto done = communicate(parallel->broadcast(views)); !done) return done.error();
-    parallel->separateRandomStreams(options_.seed, position.steps);
-    model.setGradientHook([&](const std::vector<ParameterView>& gradients) {
-      std::vector<std::span<float>> parts;
-      for (const ParameterView& g : gradients)
-        parts.emplace_back(g.data, g.count);
-      communicate(parallel->sum(parts));
-    });
-  }
+  if (!parallel) return Done{};
+  if (auto done = communicate(parallel->broadcast(spans(model().parameters()))); !done)
+    return done.error();
+  parallel->separateRandomStreams(options_.seed, position_.steps);
+  // The hook runs within trainStep; a failed sum is kept and ends the run after the step.
+  model().setGradientHook([this, parallel](const std::vector<ParameterView>& gradients) {
+    communicate(parallel->sum(spans(gradients)));
+  });
+  return Done{};
+}
 
-  const std::size_t stepsAtStart = position.steps;
-  const std::size_t stepsTotal = batchesPerEpoch * std::size_t(options_.epochs);
-  // Throughput over the training steps after this run's first (which warms up allocations):
-  // batch assembly, forward, backward, gradient sum and Adam.
-  double framesTrained = 0.0, stepSeconds = 0.0, commAtFirstStep = 0.0;
-  const auto framesPerSecond = [&] { return stepSeconds > 0 ? framesTrained / stepSeconds : 0.0; };
-  const auto communicated = [&] {
-    return parallel ? parallel->communicationSeconds() - commAtFirstStep : 0.0;
-  };
-  auto lastCheckpoint = Clock::now();
-  const auto report = [&](int epoch, std::size_t batch, double trainLoss, double validation,
-                          bool epochDone) {
-    if (!options_.progress) return;
-    const double elapsed = secondsSince(started);
-    const std::size_t done = position.steps - stepsAtStart;
-    TrainProgress p{epoch,
-                    options_.epochs,
-                    batch,
-                    batchesPerEpoch,
-                    trainLoss,
-                    validation,
-                    done ? elapsed / double(done) *
-                               double(stepsTotal - std::min(stepsTotal, position.steps))
-                         : 0.0,
-                    epochDone,
-                    rank_,
-                    position.steps,
-                    framesPerSecond(),
-                    communicated()};
-    options_.progress(p);
-  };
-  const auto stopping = [&] { return options_.maxSteps && position.steps >= options_.maxSteps; };
-  bool interrupted = false;
-  while (position.epoch <= options_.epochs && !interrupted) {
-    const int epoch = position.epoch;
-    const std::size_t skip = position.batch; // batches a resumed epoch has done already
-    position.epochRandom = randomText(random_);
-    std::vector<std::size_t> order = train_;
-    std::shuffle(order.begin(), order.end(), random_);
-    std::size_t batch = 0;
-    for (std::size_t first = 0; first < order.size() && !interrupted; first += kTakesPerGroup) {
-      const std::vector<std::size_t> group(
-          order.begin() + std::ptrdiff_t(first),
-          order.begin() + std::ptrdiff_t(std::min(order.size(), first + kTakesPerGroup)));
-      std::vector<Window> all =
-          windows(group, std::uniform_int_distribution<std::size_t>(0, steps - 1)(random_));
-      std::shuffle(all.begin(), all.end(), random_);
-      std::vector<std::optional<PreparedTake>> prepared;
-      for (std::size_t b = 0; b < all.size(); b += batchSize, ++batch) {
-        if (batch < skip) continue;
-        if (stopping()) {
-          interrupted = true;
-          break;
-        }
-        const std::size_t size = std::min(all.size() - b, batchSize);
-        auto [from, to] = slice(size);
-        // A rank without windows in this batch still joins the gradient sum, with weight 0.
-        const bool idle = from == to;
-        const std::span<const Window> part(all.data() + b + (idle ? 0 : from),
-                                           idle ? 1 : to - from);
-        if (auto done = prepareFor(group, part, prepared); !done) return done.error();
-        const auto stepStart = Clock::now();
-        const double progress = (double(epoch - 1) + double(batch) / double(batchesPerEpoch)) /
-                                double(position.warmupEpochs);
-        const double klWeight =
-            spec_.architecture == Architecture::Vrnn ? std::min(1.0, progress) : 0.0;
-        TrainBatch trainBatch = makeBatch(prepared, part);
-        trainBatch.lossWeight = idle ? 0.0 : double(to - from) / double(size);
-        TrainLoss loss = model.trainStep(trainBatch, klWeight);
-        if (parallel) {
-          std::array<double, 2> sums{loss.total * trainBatch.lossWeight,
-                                     loss.mse * trainBatch.lossWeight};
-          communicate(parallel->sum(sums));
-          loss.total = sums[0], loss.mse = sums[1];
-        }
-        if (commError_) return *commError_;
-        position.lossSum += loss.total;
-        position.mseSum += loss.mse;
-        ++position.lossCount, ++position.steps;
-        position.batch = batch + 1;
-        if (position.steps - stepsAtStart == 1) {
-          commAtFirstStep = parallel ? parallel->communicationSeconds() : 0.0;
-        } else {
-          framesTrained += double(size * steps);
-          stepSeconds += secondsSince(stepStart);
-        }
-        report(epoch, batch + 1, position.lossSum / double(position.lossCount), -1.0, false);
-        if (secondsSince(lastCheckpoint) >= options_.checkpointMinutes * 60.0) {
-          if (auto saved = saveCheckpoint(position, model, bestParameters); !saved)
-            return saved.error();
-          lastCheckpoint = Clock::now();
-        }
-      }
+Result<std::optional<std::size_t>> Trainer::trainEpoch() {
+  const std::size_t skip = position_.batch; // batches a resumed epoch has done already
+  position_.epochRandom = randomText(random_);
+  std::vector<std::size_t> order = train_;
+  std::shuffle(order.begin(), order.end(), random_);
+  const auto steps = std::size_t(spec_.trainSteps), batchSize = std::size_t(spec_.batchSize);
+  std::size_t batch = 0;
+  for (std::size_t first = 0; first < order.size(); first += kTakesPerGroup) {
+    const std::vector<std::size_t> group(
+        order.begin() + std::ptrdiff_t(first),
+        order.begin() + std::ptrdiff_t(std::min(order.size(), first + kTakesPerGroup)));
+    std::vector<Window> all =
+        windows(group, std::uniform_int_distribution<std::size_t>(0, steps - 1)(random_));
+    std::shuffle(all.begin(), all.end(), random_);
+    std::vector<std::optional<PreparedTake>> prepared;
+    for (std::size_t b = 0; b < all.size(); b += batchSize, ++batch) {
+      if (batch < skip) continue;
+      if (options_.maxSteps && position_.steps >= options_.maxSteps)
+        return std::optional<std::size_t>();
+      const std::span<const Window> global(all.data() + b, std::min(all.size() - b, batchSize));
+      if (auto done = trainStep(group, global, batch, prepared); !done) return done.error();
     }
-    if (interrupted) {
-      if (auto saved = saveCheckpoint(position, model, bestParameters); !saved)
-        return saved.error();
-      break;
-    }
-    auto validation = validate(model);
-    if (!validation) return validation.error();
-    const double count = double(std::max<std::size_t>(1, position.lossCount));
-    position.trainLosses.push_back(position.lossSum / count);
-    position.trainMse.push_back(position.mseSum / count);
-    position.validationLosses.push_back(*validation);
-    if (*validation < position.best) {
-      position.best = *validation;
-      position.bestEpoch = epoch;
-      bestParameters.clear();
-      for (const ParameterView& p : model.parameters())
-        bestParameters.emplace_back(p.data, p.data + p.count);
-    }
-    report(epoch, batch, position.lossSum / count, *validation, true);
-    ++position.epoch;
-    position.batch = 0;
-    position.lossSum = position.mseSum = 0.0;
-    position.lossCount = 0;
-    position.epochRandom = randomText(random_);
-    if (auto saved = saveCheckpoint(position, model, bestParameters); !saved) return saved.error();
-    lastCheckpoint = Clock::now();
   }
-  model.setGradientHook({});
-  if (!bestParameters.empty()) {
-    auto params = model.parameters();
-    for (std::size_t i = 0; i < params.size(); ++i)
-      std::copy(bestParameters[i].begin(), bestParameters[i].end(), params[i].data);
+  return std::optional<std::size_t>(batch);
+}
+
+Result<Done> Trainer::trainStep(const std::vector<std::size_t>& group,
+                                std::span<const Window> windows, std::size_t batch,
+                                std::vector<std::optional<PreparedTake>>& prepared) {
+  auto [from, to] = slice(windows.size());
+  // A rank without windows in this batch still joins the gradient sum, with weight 0.
+  const bool idle = from == to;
+  const std::span<const Window> part = windows.subspan(idle ? 0 : from, idle ? 1 : to - from);
+  if (auto done = prepareFor(group, part, prepared); !done) return done.error();
+  const auto stepStart = Clock::now();
+  const double progress = (double(position_.epoch - 1) + double(batch) / double(batchesPerEpoch_)) /
+                          double(position_.warmupEpochs);
+  const double klWeight = spec_.architecture == Architecture::Vrnn ? std::min(1.0, progress) : 0.0;
+  TrainBatch trainBatch = makeBatch(prepared, part);
+  trainBatch.lossWeight = idle ? 0.0 : double(to - from) / double(windows.size());
+  TrainLoss loss = model().trainStep(trainBatch, klWeight);
+  if (options_.parallel) {
+    std::array<double, 2> sums{loss.total * trainBatch.lossWeight,
+                               loss.mse * trainBatch.lossWeight};
+    communicate(options_.parallel->sum(sums));
+    loss.total = sums[0], loss.mse = sums[1];
   }
-  const double seconds = secondsSince(started);
+  if (commError_) return *commError_;
+  position_.lossSum += loss.total;
+  position_.mseSum += loss.mse;
+  ++position_.lossCount, ++position_.steps;
+  position_.batch = batch + 1;
+  if (position_.steps - stepsAtStart_ == 1) {
+    commAtFirstStep_ = options_.parallel ? options_.parallel->communicationSeconds() : 0.0;
+  } else {
+    framesTrained_ += double(windows.size() * std::size_t(spec_.trainSteps));
+    stepSeconds_ += secondsSince(stepStart);
+  }
+  report(batch + 1, position_.lossSum / double(position_.lossCount), -1.0, false);
+  if (secondsSince(lastCheckpoint_) >= options_.checkpointMinutes * 60.0) {
+    if (auto saved = saveCheckpoint(); !saved) return saved.error();
+    lastCheckpoint_ = Clock::now();
+  }
+  return Done{};
+}
+
+Result<Done> Trainer::finishEpoch(std::size_t batches) {
+  auto validation = validate(model());
+  if (!validation) return validation.error();
+  const double count = double(std::max<std::size_t>(1, position_.lossCount));
+  position_.trainLosses.push_back(position_.lossSum / count);
+  position_.trainMse.push_back(position_.mseSum / count);
+  position_.validationLosses.push_back(*validation);
+  if (*validation < position_.best) {
+    position_.best = *validation;
+    position_.bestEpoch = position_.epoch;
+    bestParameters_.clear();
+    for (const ParameterView& p : model().parameters())
+      bestParameters_.emplace_back(p.data, p.data + p.count);
+  }
+  report(batches, position_.lossSum / count, *validation, true);
+  ++position_.epoch;
+  position_.batch = 0;
+  position_.lossSum = position_.mseSum = 0.0;
+  position_.lossCount = 0;
+  position_.epochRandom = randomText(random_);
+  if (auto saved = saveCheckpoint(); !saved) return saved.error();
+  lastCheckpoint_ = Clock::now();
+  return Done{};
+}
+
+void Trainer::restoreBestParameters() {
+  if (bestParameters_.empty()) return;
+  auto params = model().parameters();
+  for (std::size_t i = 0; i < params.size(); ++i)
+    std::copy(bestParameters_[i].begin(), bestParameters_[i].end(), params[i].data);
+}
+
+double Trainer::framesPerSecond() const {
+  return stepSeconds_ > 0 ? framesTrained_ / stepSeconds_ : 0.0;
+}
+
+double Trainer::communicated() const {
+  return options_.parallel ? options_.parallel->communicationSeconds() - commAtFirstStep_ : 0.0;
+}
+
+void Trainer::report(std::size_t batch, double trainLoss, double validation, bool epochDone) const {
+  if (!options_.progress) return;
+  const double elapsed = secondsSince(started_);
+  const std::size_t done = position_.steps - stepsAtStart_;
+  const std::size_t stepsTotal = batchesPerEpoch_ * std::size_t(options_.epochs);
+  TrainProgress p{position_.epoch,
+                  options_.epochs,
+                  batch,
+                  batchesPerEpoch_,
+                  trainLoss,
+                  validation,
+                  done ? elapsed / double(done) *
+                             double(stepsTotal - std::min(stepsTotal, position_.steps))
+                       : 0.0,
+                  epochDone,
+                  rank_,
+                  position_.steps,
+                  framesPerSecond(),
+                  communicated()};
+  options_.progress(p);
+}
+
+Json Trainer::summary() const {
+  const double seconds = secondsSince(started_);
   Json summary;
   summary["takes_train"] = train_.size();
   summary["takes_validation"] = validationCount_;
   summary["frames_train"] = trainFrames_;
-  summary["epochs"] = position.trainLosses.size();
-  summary["steps"] = position.steps;
+  summary["epochs"] = position_.trainLosses.size();
+  summary["steps"] = position_.steps;
   summary["seed"] = options_.seed;
   summary["batch_size"] = spec_.batchSize;
   summary["world_size"] = worldSize_;
   summary["global_batch"] = spec_.batchSize;
   summary["window_frames"] = spec_.trainSteps;
   summary["ik_weight"] = options_.ikWeight;
-  if (!fingertipLoss.is_null()) summary["fingertip_loss"] = fingertipLoss;
-  summary["best_epoch"] = position.bestEpoch;
-  summary["best_validation_loss"] = position.bestEpoch ? position.best : 0.0;
-  summary["train_loss"] = position.trainLosses;
-  summary["train_mse"] = position.trainMse;
-  summary["validation_loss"] = position.validationLosses;
-  summary["seconds"] = position.seconds + seconds;
+  if (!fingertipLoss_.is_null()) summary["fingertip_loss"] = fingertipLoss_;
+  summary["best_epoch"] = position_.bestEpoch;
+  summary["best_validation_loss"] = position_.bestEpoch ? position_.best : 0.0;
+  summary["train_loss"] = position_.trainLosses;
+  summary["train_mse"] = position_.trainMse;
+  summary["validation_loss"] = position_.validationLosses;
+  summary["seconds"] = position_.seconds + seconds;
   summary["frames_per_second"] = framesPerSecond();
-  const std::size_t ran = position.steps - stepsAtStart, timedSteps = ran > 1 ? ran - 1 : 0;
-  summary["step_seconds"] = timedSteps ? stepSeconds / double(timedSteps) : 0.0;
+  const std::size_t ran = position_.steps - stepsAtStart_, timedSteps = ran > 1 ? ran - 1 : 0;
+  summary["step_seconds"] = timedSteps ? stepSeconds_ / double(timedSteps) : 0.0;
   summary["communication_seconds_per_step"] =
       timedSteps ? communicated() / double(timedSteps) : 0.0;
-  result_.trainingJson = summary.dump();
+  return summary;
+}
+
+Result<FingerSynthesizer> Trainer::run() {
+  started_ = Clock::now();
+  random_.seed(options_.seed);
+  if (auto done = splitAndNormalise(); !done) return done.error();
+  if (auto done = createModel(); !done) return done.error();
+  if (auto done = startPosition(); !done) return done.error();
+  if (auto done = joinDataParallel(); !done) return done.error();
+  stepsAtStart_ = position_.steps;
+  lastCheckpoint_ = Clock::now();
+  while (position_.epoch <= options_.epochs) {
+    auto batches = trainEpoch();
+    if (!batches) return batches.error();
+    if (!*batches) { // stopped at maxSteps: the checkpoint keeps the position in the epoch
+      if (auto saved = saveCheckpoint(); !saved) return saved.error();
+      break;
+    }
+    if (auto done = finishEpoch(**batches); !done) return done.error();
+  }
+  model().setGradientHook({});
+  restoreBestParameters();
+  result_.trainingJson = summary().dump();
   return std::move(result_);
 }
 
