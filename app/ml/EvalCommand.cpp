@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <variant>
 
 namespace twh::cli {
 
@@ -42,9 +43,10 @@ Result<std::vector<TakeParticipant>> participantsIn(const fs::path& folder) {
 
 /// The folder the baselines learn from: --train, else the one every model's training
 /// summary records.
-Result<fs::path> trainingFolder(const CommandLine& cmd, const std::vector<std::string>& files,
+Result<fs::path> trainingFolder(const std::optional<fs::path>& given,
+                                const std::vector<std::string>& files,
                                 const std::vector<FingerSynthesizer>& models) {
-  if (cmd.has("train")) return fs::path(*cmd.value("train"));
+  if (given) return *given;
   std::optional<std::string> folder;
   for (std::size_t i = 0; i < models.size(); ++i) {
     const Json summary = Json::parse(models[i].trainingJson, nullptr, false);
@@ -118,10 +120,9 @@ void printTable(const std::vector<Method>& models, const std::vector<Method>& ba
       kSpeedBins, kSpeedBinWidth);
 }
 
-} // namespace
-
-int runEval(const std::vector<std::string>& args) {
-  CommandLine cmd(
+/// twh eval's usage, description and options.
+CommandLine evalCommandLine() {
+  return CommandLine(
       "twh eval --model FILE [--model FILE ...] --data DIR [--train DIR] [--json] [--seed N]\n"
       "         [--threads N]",
       "Compares each model's synthesized fingers with the capture on every take of DIR that\n"
@@ -139,49 +140,67 @@ int runEval(const std::vector<std::string>& args) {
        {"json", "", "print JSON instead of a table"},
        {"seed", "N", "VRNN sampling seed (default 1)"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"}});
-  if (auto error = cmd.parse(args)) return failUsage(*error);
-  if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
+}
+
+/// What a twh eval command line asks for.
+struct EvalRequest {
+  std::vector<std::string> modelFiles;
+  fs::path data;
+  std::optional<fs::path> train; ///< --train (default: the models' training folder)
+  bool json = false;
+  std::uint64_t seed = 1;
+  int threads = 0; ///< --threads (0: configureThreads' choice)
+};
+
+/// The request of a parsed command line, or what is wrong with it (as the user is told).
+Result<EvalRequest> parseEvalRequest(const CommandLine& cmd) {
   for (const char* required : {"model", "data"})
     if (!cmd.has(required))
-      return failUsage(std::string("eval needs --") + required + " (see twh eval --help)");
+      return Error{"", 0, std::string("eval needs --") + required + " (see twh eval --help)"};
+  EvalRequest request;
   std::string error;
-  const auto seedOrNone = seedOption(cmd, error);
-  if (!seedOrNone) return failUsage(error);
-  const std::uint64_t seed = *seedOrNone;
+  const auto seed = seedOption(cmd, error);
+  if (!seed) return Error{"", 0, error};
+  request.seed = *seed;
   const auto threads = threadsOption(cmd, error);
-  if (!threads) return failUsage(error);
-  configureThreads(*threads);
+  if (!threads) return Error{"", 0, error};
+  request.threads = *threads;
+  request.modelFiles = cmd.values("model");
+  request.data = *cmd.value("data");
+  if (cmd.has("train")) request.train = fs::path(*cmd.value("train"));
+  request.json = cmd.has("json");
+  return request;
+}
 
-  const std::vector<std::string> files = cmd.values("model");
+/// The models to evaluate, and a row of scores for each (named by its file's stem).
+struct Models {
   std::vector<FingerSynthesizer> synthesizers;
-  std::vector<Method> models;
+  std::vector<Method> methods;
+};
+
+Result<Models> loadModels(const std::vector<std::string>& files) {
+  Models models;
   for (const std::string& file : files) {
     auto synthesizer = loadModelFile(file);
-    if (!synthesizer) return failUsage(synthesizer.error().text());
-    models.push_back({fs::path(file).stem().string(),
-                      architectureName(synthesizer->model->spec().architecture),
-                      {}});
-    synthesizers.push_back(std::move(*synthesizer));
+    if (!synthesizer) return synthesizer.error();
+    models.methods.push_back({fs::path(file).stem().string(),
+                              architectureName(synthesizer->model->spec().architecture),
+                              {}});
+    models.synthesizers.push_back(std::move(*synthesizer));
   }
-  const fs::path data = *cmd.value("data");
-  auto participants = participantsIn(data);
-  if (!participants) return failUsage(participants.error().text());
-  auto train = trainingFolder(cmd, files, synthesizers);
-  if (!train) return failUsage(train.error().text());
-  std::error_code same;
-  if (fs::equivalent(*train, data, same))
-    std::cerr << "note: " << data.string()
-              << " is also the baselines' training folder: the nearest neighbour finds the "
-                 "captured frames themselves\n";
-  const auto started = std::chrono::steady_clock::now();
-  auto baselines = loadBaselines(*train);
-  if (!baselines) return failUsage(baselines.error().text());
-  std::vector<Method> references{{"mean_pose", "baseline", {}},
-                                 {"nearest_neighbour", "baseline", {}}};
+  return models;
+}
 
-  std::size_t takes = 0;
-  double nearestSeconds = 0.0;
-  for (const TakeParticipant& p : *participants) {
+/// Scores every model and both baselines on one take, against its captured fingers.
+class TakeScorer {
+public:
+  TakeScorer(Models& models, const FingerBaselines& baselines, std::vector<Method>& references,
+             std::uint64_t seed)
+      : models_(models), baselines_(baselines), references_(references), seed_(seed) {}
+
+  /// Whether the take was scored (false: it has no finger capture, noted); exit status 2
+  /// once the error is printed.
+  std::variant<bool, int> score(const TakeParticipant& p) {
     const std::string file = p.bvh.string();
     auto bvh = loadBvhOrReport(file);
     if (!bvh) return 2;
@@ -197,55 +216,112 @@ int runEval(const std::vector<std::string>& args) {
     const auto frames = extractTakeFrames(captured, *layout, audio10 ? &*audio10 : nullptr);
     if (!frames.hasFingers) {
       std::cerr << "note: skipping " << p.bvh.filename().string() << ": no finger capture\n";
-      continue;
+      return false;
     }
-    for (std::size_t m = 0; m < models.size(); ++m) {
-      auto synthesized =
-          synthesizeFingers(synthesizers[m], captured, audio10 ? &*audio10 : nullptr, seed, file);
+    for (std::size_t m = 0; m < models_.methods.size(); ++m) {
+      auto synthesized = synthesizeFingers(models_.synthesizers[m], captured,
+                                           audio10 ? &*audio10 : nullptr, seed_, file);
       if (!synthesized) return failUsage(synthesized.error().text());
-      if (auto added = models[m].scores.add(*synthesized, captured, *layout, file); !added)
+      if (auto added = models_.methods[m].scores.add(*synthesized, captured, *layout, file); !added)
         return failUsage(added.error().text());
     }
     const auto nearestStart = std::chrono::steady_clock::now();
-    if (frames.layoutFingerprint != baselines->layout())
+    if (frames.layoutFingerprint != baselines_.layout())
       return failUsage(file + ": its skeleton's joints differ from those of the baselines' "
                               "training takes");
-    const std::vector<glm::dquat> nearest = baselines->nearestNeighbour(frames);
-    nearestSeconds +=
+    const std::vector<glm::dquat> nearest = baselines_.nearestNeighbour(frames);
+    nearestSeconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - nearestStart).count();
-    for (auto [method, rotations] : {std::pair{&references[0], baselines->meanPose(frames.frames)},
-                                     std::pair{&references[1], nearest}}) {
+    for (auto [method, rotations] : {std::pair{&references_[0], baselines_.meanPose(frames.frames)},
+                                     std::pair{&references_[1], nearest}}) {
       auto written = writeFingerRotations(captured, layout->fingers, rotations, frames.frames);
       if (!written) return failUsage(written.error().text());
       if (auto added = method->scores.add(*written, captured, *layout, file); !added)
         return failUsage(added.error().text());
     }
-    ++takes;
+    return true;
+  }
+
+  /// Seconds spent in the nearest-neighbour search so far.
+  double nearestSeconds() const { return nearestSeconds_; }
+
+private:
+  Models& models_;
+  const FingerBaselines& baselines_;
+  std::vector<Method>& references_;
+  std::uint64_t seed_;
+  double nearestSeconds_ = 0.0;
+};
+
+void printJson(const std::vector<Method>& models, const std::vector<Method>& baselines,
+               std::size_t takes, const FingerBaselines& trained, const fs::path& data,
+               const fs::path& train) {
+  Json out;
+  out["models"] = Json::array();
+  for (const Method& m : models)
+    out["models"].push_back(scoresJson(m));
+  out["baselines"] = Json::array();
+  for (const Method& m : baselines)
+    out["baselines"].push_back(scoresJson(m));
+  out["takes"] = takes;
+  out["training_frames"] = trained.frames();
+  out["reference_frames"] = trained.referenceFrames();
+  out["data"] = fs::absolute(data).lexically_normal().string();
+  out["train"] = fs::absolute(train).lexically_normal().string();
+  std::cout << out.dump(2) << "\n";
+}
+
+/// Evaluates the request's models and the baselines on its takes and prints the scores.
+int evaluate(const EvalRequest& request) {
+  configureThreads(request.threads);
+  auto models = loadModels(request.modelFiles);
+  if (!models) return failUsage(models.error().text());
+  const fs::path& data = request.data;
+  auto participants = participantsIn(data);
+  if (!participants) return failUsage(participants.error().text());
+  auto train = trainingFolder(request.train, request.modelFiles, models->synthesizers);
+  if (!train) return failUsage(train.error().text());
+  std::error_code same;
+  if (fs::equivalent(*train, data, same))
+    std::cerr << "note: " << data.string()
+              << " is also the baselines' training folder: the nearest neighbour finds the "
+                 "captured frames themselves\n";
+  const auto started = std::chrono::steady_clock::now();
+  auto baselines = loadBaselines(*train);
+  if (!baselines) return failUsage(baselines.error().text());
+  std::vector<Method> references{{"mean_pose", "baseline", {}},
+                                 {"nearest_neighbour", "baseline", {}}};
+
+  TakeScorer scorer(*models, *baselines, references, request.seed);
+  std::size_t takes = 0;
+  for (const TakeParticipant& p : *participants) {
+    const auto scored = scorer.score(p);
+    if (const int* status = std::get_if<int>(&scored)) return *status;
+    if (std::get<bool>(scored)) ++takes;
   }
   if (takes == 0) return failUsage(data.string() + ": no take with finger capture to evaluate on");
-  std::cerr << "evaluated " << models.size() << " models and 2 baselines on " << takes
+  std::cerr << "evaluated " << models->methods.size() << " models and 2 baselines on " << takes
             << " takes; nearest-neighbour search over " << baselines->referenceFrames() << " of "
-            << baselines->frames() << " training frames took " << nearestSeconds << " s, all "
+            << baselines->frames() << " training frames took " << scorer.nearestSeconds()
+            << " s, all "
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
             << " s\n";
-  if (cmd.has("json")) {
-    Json out;
-    out["models"] = Json::array();
-    for (const Method& m : models)
-      out["models"].push_back(scoresJson(m));
-    out["baselines"] = Json::array();
-    for (const Method& m : references)
-      out["baselines"].push_back(scoresJson(m));
-    out["takes"] = takes;
-    out["training_frames"] = baselines->frames();
-    out["reference_frames"] = baselines->referenceFrames();
-    out["data"] = fs::absolute(data).lexically_normal().string();
-    out["train"] = fs::absolute(*train).lexically_normal().string();
-    std::cout << out.dump(2) << "\n";
-  } else {
-    printTable(models, references, takes, data);
-  }
+  if (request.json)
+    printJson(models->methods, references, takes, *baselines, data, *train);
+  else
+    printTable(models->methods, references, takes, data);
   return 0;
+}
+
+} // namespace
+
+int runEval(const std::vector<std::string>& args) {
+  CommandLine cmd = evalCommandLine();
+  if (auto error = cmd.parse(args)) return failUsage(*error);
+  if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
+  auto request = parseEvalRequest(cmd);
+  if (!request) return failUsage(request.error().text());
+  return evaluate(*request);
 }
 
 } // namespace twh::cli

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -76,10 +77,9 @@ std::string duration(double seconds) {
   return text;
 }
 
-} // namespace
-
-int runTrain(const std::vector<std::string>& args) {
-  CommandLine cmd(
+/// twh train's usage, description and options.
+CommandLine trainCommandLine() {
+  return CommandLine(
       "twh train --arch tcn|lstm|vrnn --data DIR --out FILE [--preset paper|small] [--epochs N]\n"
       "          [--seed N] [--threads N] [--cache DIR] [--ik-weight W] [--checkpoint FILE]\n"
       "          [--resume] [--max-steps N] [--nproc N | --world-size N --rank R --master H:P]",
@@ -115,71 +115,100 @@ int runTrain(const std::vector<std::string>& args) {
        {"rank", "R", "this process's rank in the job, 0 to N-1 (rank 0 writes the files)"},
        {"master", "HOST:PORT", "where rank 0 serves the rendezvous (every rank gives the same)"},
        {"comm-timeout", "S", "seconds a rank waits for the others before failing (default 60)"}});
-  if (auto error = cmd.parse(args)) return failUsage(*error);
-  if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
+}
+
+/// What a twh train command line asks for.
+struct TrainRequest {
+  TrainOptions options;
+  std::filesystem::path data;
+  std::string out;
+  int threads = 0; ///< --threads (0: configureThreads' choice)
+  DataParallelOptions parallel;
+  bool distributed = false; ///< one rank of a --world-size job
+  int localRanks = 0;       ///< --nproc: ranks to start on this machine instead (0: none)
+};
+
+/// The request of a parsed command line, or what is wrong with it (as the user is told).
+Result<TrainRequest> parseTrainRequest(const CommandLine& cmd) {
+  const auto refuse = [](const std::string& message) { return Error{"", 0, message}; };
   for (const char* required : {"arch", "data", "out"})
     if (!cmd.has(required))
-      return failUsage(std::string("train needs --") + required + " (see twh train --help)");
-  TrainOptions options;
+      return refuse(std::string("train needs --") + required + " (see twh train --help)");
+  TrainRequest request;
+  TrainOptions& options = request.options;
   const auto arch = parseArchitecture(*cmd.value("arch"));
-  if (!arch) return failUsage("--arch must be tcn, lstm or vrnn, not '" + *cmd.value("arch") + "'");
+  if (!arch) return refuse("--arch must be tcn, lstm or vrnn, not '" + *cmd.value("arch") + "'");
   options.architecture = *arch;
   const auto preset = parsePreset(cmd.value("preset").value_or("small"));
-  if (!preset) return failUsage("--preset must be paper or small");
+  if (!preset) return refuse("--preset must be paper or small");
   options.preset = *preset;
   std::string error;
   if (cmd.has("epochs")) {
     const auto epochs = cmd.number("epochs", 1, 100000, error);
-    if (!epochs) return failUsage(error);
+    if (!epochs) return refuse(error);
     options.epochs = int(*epochs);
   }
   const auto seed = seedOption(cmd, error);
-  if (!seed) return failUsage(error);
+  if (!seed) return refuse(error);
   options.seed = *seed;
   if (cmd.has("ik-weight")) {
     const auto weight = cmd.number("ik-weight", 0, 1e6, error);
-    if (!weight) return failUsage(error);
+    if (!weight) return refuse(error);
     if (*weight > 0 && options.architecture != Architecture::Tcn)
-      return failUsage("--ik-weight is for --arch tcn (the fingertip loss of the main paper)");
+      return refuse("--ik-weight is for --arch tcn (the fingertip loss of the main paper)");
     options.ikWeight = *weight;
   }
-  const auto threadsOrNone = threadsOption(cmd, error);
-  if (!threadsOrNone) return failUsage(error);
-  int threads = *threadsOrNone;
-  options.checkpoint = cmd.value("checkpoint").value_or(*cmd.value("out") + ".checkpoint");
+  const auto threads = threadsOption(cmd, error);
+  if (!threads) return refuse(error);
+  request.threads = *threads;
+  request.out = *cmd.value("out");
+  options.checkpoint = cmd.value("checkpoint").value_or(request.out + ".checkpoint");
   options.resume = cmd.has("resume");
   if (cmd.has("checkpoint-minutes")) {
     const auto minutes = cmd.number("checkpoint-minutes", 0.01, 100000, error);
-    if (!minutes) return failUsage(error);
+    if (!minutes) return refuse(error);
     options.checkpointMinutes = *minutes;
   }
   if (cmd.has("max-steps")) {
     const auto steps = cmd.wholeNumber("max-steps", 1, 1000000000000ull, error);
-    if (!steps) return failUsage(error);
+    if (!steps) return refuse(error);
     options.maxSteps = std::size_t(*steps);
   }
-  auto parallel = parallelOptions(cmd, error);
-  if (!error.empty()) return failUsage(error);
+  request.parallel = parallelOptions(cmd, error);
+  if (!error.empty()) return refuse(error);
+  request.distributed = cmd.has("world-size");
   if (cmd.has("nproc")) {
     const auto n = cmd.wholeNumber("nproc", 2, 64, error);
-    if (!n) return failUsage(error);
+    if (!n) return refuse(error);
     if (cmd.has("world-size") || cmd.has("rank") || cmd.has("master"))
-      return failUsage("--nproc starts its own ranks: leave out --world-size, --rank and --master");
-    std::vector<std::string> rankArgs = withoutOption(args, "nproc");
-    if (!cmd.has("threads")) {
-      rankArgs.push_back("--threads");
-      rankArgs.push_back(
-          std::to_string(std::max(1, int(std::thread::hardware_concurrency()) / int(*n))));
-    }
-    return runLocalRanks(int(*n), rankArgs,
-                         std::chrono::duration<double>(parallel.timeout).count() + 30.0);
+      return refuse("--nproc starts its own ranks: leave out --world-size, --rank and --master");
+    request.localRanks = int(*n);
   }
-  const std::filesystem::path data = *cmd.value("data");
+  request.data = *cmd.value("data");
   options.cacheFolder =
-      cmd.value("cache") ? std::filesystem::path(*cmd.value("cache")) : data / ".twh-cache";
+      cmd.value("cache") ? std::filesystem::path(*cmd.value("cache")) : request.data / ".twh-cache";
+  return request;
+}
 
+/// Runs `request.localRanks` processes of this command, each a rank of one job; without
+/// --threads, they share the cores.
+int startLocalRanks(const std::vector<std::string>& args, const CommandLine& cmd,
+                    const TrainRequest& request) {
+  std::vector<std::string> rankArgs = withoutOption(args, "nproc");
+  if (!cmd.has("threads")) {
+    rankArgs.push_back("--threads");
+    rankArgs.push_back(
+        std::to_string(std::max(1, int(std::thread::hardware_concurrency()) / request.localRanks)));
+  }
+  return runLocalRanks(request.localRanks, rankArgs,
+                       std::chrono::duration<double>(request.parallel.timeout).count() + 30.0);
+}
+
+/// The participants of the takes in `data` to train on; those marked without finger
+/// capture are skipped with a note.
+Result<std::vector<TrainingTake>> trainingTakes(const std::filesystem::path& data) {
   auto scan = scanTakes(data);
-  if (!scan) return failUsage(scan.error().text());
+  if (!scan) return scan.error();
   std::vector<TrainingTake> takes;
   for (const Take& take : scan->takes)
     for (const TakeParticipant& p : take.participants) {
@@ -190,24 +219,12 @@ int runTrain(const std::vector<std::string>& args) {
       }
       takes.push_back({p.bvh, p.wav});
     }
-  threads = configureThreads(threads);
-  const bool distributed = cmd.has("world-size");
-  const std::string who = distributed ? "rank " + std::to_string(parallel.rank) + "  " : "";
-  std::cerr << who << "training " << architectureName(options.architecture) << " ("
-            << presetName(options.preset) << ") on " << takes.size() << " participant takes, "
-            << options.epochs << " epochs, " << threads << " threads"
-            << (distributed ? ", " + std::to_string(parallel.worldSize) + " processes" : "")
-            << "\n";
-  std::unique_ptr<DataParallel> job;
-  if (distributed) {
-    auto joined = DataParallel::connect(parallel);
-    if (!joined) return failUsage(joined.error().text());
-    job = std::move(*joined);
-    options.parallel = job.get();
-  }
-  options.note = [who](const std::string& text) { std::cerr << who << "note: " << text << "\n"; };
-  auto lastLine = std::chrono::steady_clock::now();
-  options.progress = [&](const TrainProgress& p) {
+  return takes;
+}
+
+/// Prints every epoch's losses, and within an epoch a progress line every 10 seconds.
+std::function<void(const TrainProgress&)> progressPrinter(const std::string& who) {
+  return [who, lastLine = std::chrono::steady_clock::now()](const TrainProgress& p) mutable {
     const auto now = std::chrono::steady_clock::now();
     if (p.epochDone)
       std::fprintf(stderr,
@@ -225,23 +242,60 @@ int runTrain(const std::vector<std::string>& args) {
       return;
     lastLine = now;
   };
+}
+
+/// Trains (joining the data-parallel job, when one) and rank 0 writes the model file, its
+/// training summary completed with the data folder and the threads.
+int train(TrainRequest& request, const std::vector<TrainingTake>& takes) {
+  TrainOptions& options = request.options;
+  const DataParallelOptions& parallel = request.parallel;
+  const int threads = configureThreads(request.threads);
+  const std::string who = request.distributed ? "rank " + std::to_string(parallel.rank) + "  " : "";
+  std::cerr << who << "training " << architectureName(options.architecture) << " ("
+            << presetName(options.preset) << ") on " << takes.size() << " participant takes, "
+            << options.epochs << " epochs, " << threads << " threads"
+            << (request.distributed ? ", " + std::to_string(parallel.worldSize) + " processes" : "")
+            << "\n";
+  std::unique_ptr<DataParallel> job;
+  if (request.distributed) {
+    auto joined = DataParallel::connect(parallel);
+    if (!joined) return failUsage(joined.error().text());
+    job = std::move(*joined);
+    options.parallel = job.get();
+  }
+  options.note = [who](const std::string& text) { std::cerr << who << "note: " << text << "\n"; };
+  options.progress = progressPrinter(who);
   auto trained = trainFingerModel(takes, options);
   if (!trained) return failUsage(trained.error().text());
-  if (distributed && parallel.rank != 0) {
+  if (request.distributed && parallel.rank != 0) {
     std::cerr << who << "done\n";
     return 0;
   }
   auto summary = nlohmann::ordered_json::parse(trained->trainingJson);
-  summary["data"] = std::filesystem::absolute(data).lexically_normal().string();
+  summary["data"] = std::filesystem::absolute(request.data).lexically_normal().string();
   summary["threads"] = threads;
   trained->trainingJson = summary.dump();
-  if (auto saved = saveModelFile(*cmd.value("out"), *trained); !saved)
+  if (auto saved = saveModelFile(request.out, *trained); !saved)
     return failUsage(saved.error().text());
   std::cerr << "best epoch " << summary["best_epoch"] << " (validation "
             << summary["best_validation_loss"] << "), " << trained->model->parameterCount()
             << " parameters, " << duration(summary["seconds"].get<double>()) << "; wrote "
-            << *cmd.value("out") << "\n";
+            << request.out << "\n";
   return 0;
+}
+
+} // namespace
+
+int runTrain(const std::vector<std::string>& args) {
+  CommandLine cmd = trainCommandLine();
+  if (auto error = cmd.parse(args)) return failUsage(*error);
+  if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
+  auto request = parseTrainRequest(cmd);
+  if (!request) return failUsage(request.error().text());
+  if (request->localRanks) return startLocalRanks(args, cmd, *request);
+  auto takes = trainingTakes(request->data);
+  if (!takes) return failUsage(takes.error().text());
+  return train(*request, *takes);
 }
 
 } // namespace twh::cli
