@@ -13,6 +13,19 @@ namespace twh {
 
 namespace {
 
+/// Sum over `fingers` of the angle between the two takes' local rotations at frame f.
+double frameAngleSumDegrees(const Motion& synthesized, const Motion& captured, std::size_t f,
+                            std::span<const int> fingers) {
+  double sum = 0.0;
+  for (int joint : fingers) {
+    // The angle of the relative rotation, from atan2 (exactly 0 for equal rotations).
+    const glm::dquat r = glm::conjugate(jointRotation(synthesized, f, joint)) *
+                         jointRotation(captured, f, joint);
+    sum += glm::degrees(2.0 * std::atan2(glm::length(glm::dvec3(r.x, r.y, r.z)), std::abs(r.w)));
+  }
+  return sum;
+}
+
 /// Sum over frames and `fingers` of the angle between the two takes' local rotations.
 Result<double> angleSumDegrees(const Motion& synthesized, const Motion& captured,
                                std::span<const int> fingers) {
@@ -25,12 +38,7 @@ Result<double> angleSumDegrees(const Motion& synthesized, const Motion& captured
   if (fingers.empty()) return Error{"", 0, "finger error: the skeleton has no finger joints"};
   double sum = 0.0;
   for (std::size_t f = 0; f < captured.frameCount; ++f)
-    for (int joint : fingers) {
-      // The angle of the relative rotation, from atan2 (exactly 0 for equal rotations).
-      const glm::dquat r = glm::conjugate(jointRotation(synthesized, f, joint)) *
-                           jointRotation(captured, f, joint);
-      sum += glm::degrees(2.0 * std::atan2(glm::length(glm::dvec3(r.x, r.y, r.z)), std::abs(r.w)));
-    }
+    sum += frameAngleSumDegrees(synthesized, captured, f, fingers);
   return sum;
 }
 
@@ -64,6 +72,27 @@ Result<double> fingerAngleErrorDegrees(const Motion& synthesized, const Motion& 
   auto sum = angleSumDegrees(synthesized, captured, fingers);
   if (!sum) return sum.error();
   return *sum / double(captured.frameCount * fingers.size());
+}
+
+Result<std::vector<double>> fingerErrorPerSecond(const Motion& synthesized, const Motion& captured,
+                                                 std::optional<std::size_t> hand) {
+  const SkeletonRoles roles = inferJointRoles(captured.skeleton);
+  std::vector<int> fingers;
+  if (!hand)
+    fingers = roles.fingerJoints();
+  else
+    for (const auto& chain : roles.fingers.at(*hand))
+      fingers.insert(fingers.end(), chain.begin(), chain.end());
+  if (auto whole = angleSumDegrees(synthesized, captured, fingers); !whole) return whole.error();
+  const auto perSecond = std::size_t(std::lround(captured.fps()));
+  std::vector<double> out;
+  for (std::size_t f = 0; perSecond > 0 && f + perSecond <= captured.frameCount; f += perSecond) {
+    double sum = 0.0;
+    for (std::size_t i = f; i < f + perSecond; ++i)
+      sum += frameAngleSumDegrees(synthesized, captured, i, fingers);
+    out.push_back(sum / double(perSecond * fingers.size()));
+  }
+  return out;
 }
 
 double hellingerDistance(const SpeedHistogram& a, const SpeedHistogram& b) {

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace twh {
 
@@ -15,6 +17,13 @@ namespace twh {
 /// and the finger joints (by their inferred roles). Refuses takes whose frame counts or
 /// skeletons differ and skeletons without finger joints.
 Result<double> fingerAngleErrorDegrees(const Motion& synthesized, const Motion& captured);
+
+/// The same per whole second of the takes (round(fps) frames from the first; a last
+/// partial second is left out), over the fingers of one hand (kLeft / kRight) or of both
+/// when `hand` is nullopt. Refuses what fingerAngleErrorDegrees refuses, and a hand
+/// without finger joints.
+Result<std::vector<double>> fingerErrorPerSecond(const Motion& synthesized, const Motion& captured,
+                                                 std::optional<std::size_t> hand = {});
 
 /// Fingertip speed histograms (cm/s, fingertips in the wrist frame, at the take's rate):
 /// kSpeedBins bins kSpeedBinWidth wide from 0, the last one also counting every faster speed.

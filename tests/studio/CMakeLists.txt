@@ -5,6 +5,7 @@ twh_add_test(test_studio_logic
     playback/test_transport.cpp timeline/test_timeline_view.cpp playback/test_heard_time_filter.cpp
   LIBS twh_studio)
 twh_add_test(test_main_window XVFB SOURCES window/test_main_window.cpp LIBS twh_studio Qt6::Test)
+twh_add_test(test_timeline_playback XVFB SOURCES timeline/test_timeline_playback.cpp LIBS twh_studio)
 twh_add_test(test_models_panel XVFB SOURCES models/test_models_panel.cpp LIBS twh_studio Qt6::Test)
 # The annotation session without a display; the autosave test kills a helper process that
 # edits through the same session code.

@@ -3,15 +3,16 @@
 #include "app/studio/models/ModelsPanel.h"
 #include "app/studio/timeline/TimelineView.h"
 
+#include <QCoreApplication>
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
 
 namespace twh::studio {
 
-FingerErrorTrack::FingerErrorTrack(QString model, double startSeconds,
+FingerErrorTrack::FingerErrorTrack(QString title, double startSeconds,
                                    std::vector<double> errorPerSecond, QColor colour)
-    : title_(QStringLiteral("Error %1").arg(model)), start_(startSeconds),
+    : title_(std::move(title)), start_(startSeconds),
       errors_(std::move(errorPerSecond)), colour_(colour) {
   const double largest = errors_.empty() ? 0.0 : *std::max_element(errors_.begin(), errors_.end());
   axisMax_ = std::max(5.0, std::ceil(largest / 5.0) * 5.0);
@@ -39,13 +40,23 @@ void FingerErrorTrack::paint(QPainter& painter, const QRect& area,
   }
 }
 
-void addFingerErrorTracks(TimelineView& timeline, const ModelsPanel& models) {
-  for (std::size_t i = 0; i < models.modelCount(); ++i)
-    if (const auto result = models.result(i))
-      timeline.addTrack(
-          std::make_unique<FingerErrorTrack>(QString::fromStdString(models.model(i).name),
-                                             result->motion->frameTimeAt(result->range.first),
-                                             result->errorPerSecond, models.colour(i)));
+void addFingerErrorTracks(TimelineView& timeline, const ModelsPanel& models, bool perHand) {
+  for (std::size_t i = 0; i < models.modelCount(); ++i) {
+    const auto result = models.result(i);
+    if (!result) continue;
+    const QString name = QString::fromStdString(models.model(i).name);
+    const double start = result->motion->frameTimeAt(result->range.first);
+    timeline.addTrack(
+        std::make_unique<FingerErrorTrack>(name, start, result->errorPerSecond, models.colour(i)));
+    if (!perHand) continue;
+    for (std::size_t hand : {kLeft, kRight})
+      if (!result->handErrorPerSecond[hand].empty())
+        timeline.addTrack(std::make_unique<FingerErrorTrack>(
+            QCoreApplication::translate("FingerErrorTrack", "%1, %2")
+                .arg(name, hand == kLeft ? QCoreApplication::translate("FingerErrorTrack", "left")
+                                         : QCoreApplication::translate("FingerErrorTrack", "right")),
+            start, result->handErrorPerSecond[hand], models.colour(i)));
+  }
 }
 
 } // namespace twh::studio

@@ -9,15 +9,16 @@ namespace twh::studio {
 class ModelsPanel;
 class TimelineView;
 
-/// A model's mean finger joint-angle error per second as bars from the range's start, on a
-/// degree axis from 0 to the largest error rounded up to a whole 5 degrees.
+/// A model's mean finger joint-angle error per second (both hands, or one) as bars from the
+/// range's start, on a degree axis from 0 to the largest error rounded up to a whole 5
+/// degrees. Titled with the model's full name (and the hand).
 class FingerErrorTrack final : public TimelineTrack {
 public:
-  FingerErrorTrack(QString model, double startSeconds, std::vector<double> errorPerSecond,
+  FingerErrorTrack(QString title, double startSeconds, std::vector<double> errorPerSecond,
                    QColor colour);
 
   QString title() const override { return title_; }
-  QString unit() const override { return QStringLiteral("deg"); }
+  QString unit() const override { return QStringLiteral("deg error"); }
   int preferredHeight() const override { return 44; }
   void paintScale(QPainter& painter, const QRect& header) const override;
   void paint(QPainter& painter, const QRect& area, const TimelineScale& scale) const override;
@@ -32,7 +33,8 @@ private:
   double axisMax_ = 5.0;
 };
 
-/// Adds a FingerErrorTrack for each model that has a result on the panel's current take.
-void addFingerErrorTracks(TimelineView& timeline, const ModelsPanel& models);
+/// Adds a FingerErrorTrack for each model that has a result on the panel's current take,
+/// and with `perHand` one for each of its hands under it.
+void addFingerErrorTracks(TimelineView& timeline, const ModelsPanel& models, bool perHand = false);
 
 } // namespace twh::studio

@@ -75,12 +75,13 @@ Result<SynthesisResult> synthesizeRange(StudioModel& model, const LoadedTake& ta
   result.model = model.name;
   result.range = {range.first, captured.frameCount};
   result.errorDegrees = *error;
-  const auto perSecond = std::size_t(std::lround(captured.fps()));
-  for (std::size_t f = 0; f + perSecond <= captured.frameCount; f += perSecond) {
-    auto second = fingerAngleErrorDegrees(sliceMotion(*motion, {f, perSecond}),
-                                          sliceMotion(captured, {f, perSecond}));
-    if (!second) return second.error();
-    result.errorPerSecond.push_back(*second);
+  auto perSecond = fingerErrorPerSecond(*motion, captured);
+  if (!perSecond) return perSecond.error();
+  result.errorPerSecond = std::move(perSecond.value());
+  for (std::size_t hand : {kLeft, kRight}) {
+    // A skeleton with one hand's fingers only has no row for the other.
+    if (auto ofHand = fingerErrorPerSecond(*motion, captured, hand))
+      result.handErrorPerSecond[hand] = std::move(ofHand.value());
   }
   result.motion = std::make_shared<const Motion>(std::move(motion.value()));
   return result;

@@ -6,6 +6,7 @@
 #include "core/models/ModelSpec.h"
 #include "core/motion/Motion.h"
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -52,6 +53,7 @@ struct SynthesisResult {
   std::shared_ptr<const Motion> motion; ///< the range only, every non-finger channel as captured
   double errorDegrees = 0.0;            ///< mean finger joint-angle error over the range
   std::vector<double> errorPerSecond;   ///< the same per whole second of the range
+  std::array<std::vector<double>, 2> handErrorPerSecond; ///< by kLeft / kRight (empty: no fingers)
 };
 
 /// Synthesizes the fingers of `range` of the take (seed 1 for the VRNN) and measures them.

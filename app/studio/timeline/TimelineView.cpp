@@ -93,11 +93,29 @@ int TimelineView::tracksViewportHeight() const {
   return std::max(0, height() - kRulerHeight - scrollBar_->sizeHint().height());
 }
 
+int TimelineView::rowHeight(const TimelineTrack& track) const {
+  return collapsed_.contains(track.title()) ? kCollapsedHeight : track.preferredHeight();
+}
+
 int TimelineView::tracksHeight() const {
   int total = 0;
   for (const auto& track : tracks_)
-    total += track->preferredHeight();
+    total += rowHeight(*track);
   return total;
+}
+
+bool TimelineView::collapsed(const QString& title) const {
+  return collapsed_.contains(title);
+}
+
+void TimelineView::setCollapsed(const QString& title, bool collapse) {
+  if (collapse == collapsed_.contains(title)) return;
+  if (collapse)
+    collapsed_.insert(title);
+  else
+    collapsed_.remove(title);
+  layoutScrollBars();
+  update();
 }
 
 int TimelineView::verticalOffset() const {
@@ -160,8 +178,9 @@ void TimelineView::setPlayhead(double seconds) {
     return;
   }
   const double newX = widgetXOf(playhead_);
-  const int left = int(std::floor(std::min(oldX, newX))) - 2;
-  const int right = int(std::ceil(std::max(oldX, newX))) + 2;
+  // The triangle on the ruler is the widest part of the playhead; antialiasing adds a pixel.
+  const int left = int(std::floor(std::min(oldX, newX))) - kPlayheadHalfWidth - 2;
+  const int right = int(std::ceil(std::max(oldX, newX))) + kPlayheadHalfWidth + 2;
   update(QRect(left, 0, right - left + 1, height()));
 }
 
@@ -189,7 +208,9 @@ std::vector<TimelineView::Row> TimelineView::layoutRows() const {
   const double stretch = wanted > 0 ? std::max(1.0, double(tracksViewportHeight()) / wanted) : 1.0;
   int top = kRulerHeight - verticalOffset();
   for (const auto& track : tracks_) {
-    const int height = int(std::floor(track->preferredHeight() * stretch));
+    const int height = collapsed_.contains(track->title())
+                           ? kCollapsedHeight
+                           : int(std::floor(track->preferredHeight() * stretch));
     rows.push_back({top, height});
     top += height;
   }
@@ -253,11 +274,30 @@ void TimelineView::paintEvent(QPaintEvent*) {
     painter.fillRect(QRect(contentLeft, rows[i].top, contentWidth(), rows[i].height - 1),
                      timelineColors::kTrackBackground);
     painter.setPen(timelineColors::kText);
-    painter.drawText(header.adjusted(8, 4, -40, -4), Qt::AlignLeft | Qt::AlignTop, track.title());
+    // A triangle says the row folds: pointing down when open, right when folded.
+    const bool folded = collapsed_.contains(track.title());
+    const QPointF tip(8.0, rows[i].top + 10.0);
+    painter.setBrush(timelineColors::kDimText);
+    painter.setPen(Qt::NoPen);
+    painter.drawPolygon(folded ? QPolygonF({tip + QPointF(0, -4), tip + QPointF(0, 4),
+                                            tip + QPointF(5, 0)})
+                               : QPolygonF({tip + QPointF(-1, -3), tip + QPointF(7, -3),
+                                            tip + QPointF(3, 2)}));
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(timelineColors::kText);
+    const QRect text = header.adjusted(18, 3, -40, -3);
+    painter.drawText(text, Qt::AlignLeft | Qt::AlignTop,
+                     painter.fontMetrics().elidedText(track.title(), Qt::ElideMiddle, text.width()));
+    if (folded) {
+      painter.setClipRect(viewport);
+      painter.setPen(timelineColors::kGrid);
+      painter.drawLine(0, rows[i].top + rows[i].height - 1, contentRight,
+                       rows[i].top + rows[i].height - 1);
+      continue;
+    }
     if (!track.unit().isEmpty()) {
       painter.setPen(timelineColors::kDimText);
-      painter.drawText(header.adjusted(8, 4, -40, -4), Qt::AlignLeft | Qt::AlignBottom,
-                       track.unit());
+      painter.drawText(text, Qt::AlignLeft | Qt::AlignBottom, track.unit());
     }
     track.paintScale(painter, header.adjusted(kHeaderWidth - 44, 0, 0, 0));
     painter.setClipRect(area.adjusted(0, 0, 0, -1).intersected(viewport));
@@ -284,7 +324,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
   painter.setPen(QPen(timelineColors::kPlayhead, 0.0));
   painter.drawLine(QPointF(x, 0), QPointF(x, bottom));
   painter.setBrush(timelineColors::kPlayhead);
-  painter.drawPolygon(QPolygonF({QPointF(x - 5, 0), QPointF(x + 5, 0), QPointF(x, 7)}));
+  painter.drawPolygon(QPolygonF({QPointF(x - kPlayheadHalfWidth, 0),
+                                 QPointF(x + kPlayheadHalfWidth, 0), QPointF(x, 7)}));
 }
 
 void TimelineView::resizeEvent(QResizeEvent*) {
@@ -296,7 +337,13 @@ void TimelineView::resizeEvent(QResizeEvent*) {
 }
 
 void TimelineView::mousePressEvent(QMouseEvent* event) {
-  if (event->button() != Qt::LeftButton || event->position().x() < kHeaderWidth) return;
+  if (event->button() != Qt::LeftButton) return;
+  if (event->position().x() < kHeaderWidth) {
+    // A click on a row's header folds or unfolds it.
+    if (const TimelineTrack* track = trackAtY(int(event->position().y())))
+      setCollapsed(track->title(), !collapsed_.contains(track->title()));
+    return;
+  }
   pressed_ = true;
   dragging_ = false;
   pressX_ = int(event->position().x());

@@ -3,6 +3,8 @@
 #include "app/studio/timeline/TimelineScale.h"
 #include "app/studio/timeline/TimelineTrack.h"
 
+#include <QSet>
+#include <QString>
 #include <QWidget>
 #include <functional>
 #include <memory>
@@ -16,7 +18,8 @@ namespace twh::studio {
 /// The timeline: a time ruler, a header column naming each track with its unit and value
 /// scale, the tracks, the selected range and the playhead, with a horizontal scroll bar for
 /// time and, when the tracks are taller than the view, a vertical one (the ruler stays put,
-/// headers scroll with their rows). Click seeks, dragging selects a range; the wheel
+/// headers scroll with their rows). Click seeks, dragging selects a range, a click on a row's
+/// header folds it to its title; the wheel
 /// scrolls the tracks vertically, Shift+wheel (or a sideways wheel) scrolls time, Ctrl+wheel
 /// zooms time about the cursor. The view follows the playhead a page at a time while it
 /// plays.
@@ -24,8 +27,12 @@ class TimelineView : public QWidget {
   Q_OBJECT
 
 public:
-  static constexpr int kHeaderWidth = 132;
+  static constexpr int kHeaderWidth = 168;
   static constexpr int kRulerHeight = 24;
+  /// Height of a folded row: its title alone.
+  static constexpr int kCollapsedHeight = 20;
+  /// Half the width of the playhead's triangle on the ruler.
+  static constexpr int kPlayheadHalfWidth = 5;
 
   explicit TimelineView(QWidget* parent = nullptr);
   ~TimelineView() override;
@@ -48,6 +55,10 @@ public:
   int verticalOffset() const;
   int maxVerticalOffset() const;
   void setVerticalOffset(int pixels);
+  /// Rows fold to their title (a click on the header toggles it); kept by title, so a row
+  /// stays folded when the tracks are made again (another take, new model results).
+  bool collapsed(const QString& title) const;
+  void setCollapsed(const QString& title, bool collapse);
   /// Scrolls vertically just enough to show track `index` whole.
   void ensureTrackVisible(std::size_t index);
 
@@ -105,6 +116,7 @@ private:
   /// Pixels between the ruler and the horizontal scroll bar, and the rows' total height.
   int tracksViewportHeight() const;
   int tracksHeight() const;
+  int rowHeight(const TimelineTrack& track) const;
   /// Shows or hides the vertical bar for the tracks' height, sets its range and places both
   /// bars; a change of visibility changes contentWidth(), so the time scale is re-applied.
   void layoutScrollBars();
@@ -114,6 +126,7 @@ private:
   void syncScrollBar();
 
   std::vector<std::unique_ptr<TimelineTrack>> tracks_;
+  QSet<QString> collapsed_;
   QScrollBar* scrollBar_;
   QScrollBar* verticalBar_;
   TimelineScale scale_;

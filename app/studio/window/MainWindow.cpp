@@ -154,7 +154,8 @@ void MainWindow::createDocks() {
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
   resizeDocks({browserDock_, inspectorDock_}, {360, 340}, Qt::Horizontal);
-  resizeDocks({timelineDock_}, {330}, Qt::Vertical);
+  // Room for the take's three rows, three models' error rows and two tiers.
+  resizeDocks({timelineDock_}, {430}, Qt::Vertical);
 }
 
 void MainWindow::createActions() {
@@ -327,6 +328,9 @@ void MainWindow::createMenus() {
   reference->setChecked(true);
   reference->setShortcut(QKeySequence(Qt::Key_R));
   addAction(reference);
+  perHandErrorsAction_ = view->addAction(tr("Error Rows per &Hand"), this,
+                                         [this] { showModelResults(); });
+  perHandErrorsAction_->setCheckable(true);
   auto* cycle = view->addAction(tr("Next &Ghost (One Model, or All)"), this, [this] {
     ghostChoice_ = ghostChoice_ + 1 >= int(models_->ghosts().size()) ? -1 : ghostChoice_ + 1;
     showGhosts();
@@ -471,7 +475,7 @@ void MainWindow::showModelResults() {
   if (!take_) return;
   timeline_->clearTracks();
   addTakeTracks(*timeline_, *take_);
-  addFingerErrorTracks(*timeline_, *models_);
+  addFingerErrorTracks(*timeline_, *models_, perHandErrorsAction_->isChecked());
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {

@@ -157,6 +157,7 @@ private:
   ModelsPanel* models_ = nullptr;
   QDockWidget* modelsDock_ = nullptr;
   QAction* compareAction_ = nullptr;
+  QAction* perHandErrorsAction_ = nullptr;
   int ghostChoice_ = 0; ///< which checked model's ghost the single view shows; -1: all
   QMenu* recentMenu_ = nullptr;
 

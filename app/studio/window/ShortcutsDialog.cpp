@@ -8,19 +8,45 @@
 #include <QMenuBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace twh::studio {
 
 namespace {
 
-// The title of the first menu holding `action`, without its mnemonic.
-QString menuOf(const QAction& action) {
+// The first menu holding `action`.
+const QMenu* menuOf(const QAction& action) {
   for (QObject* widget : action.associatedObjects())
-    if (auto* menu = qobject_cast<QMenu*>(widget)) {
-      QString title = menu->title();
-      return title.remove(QLatin1Char('&'));
-    }
-  return QObject::tr("Window");
+    if (auto* menu = qobject_cast<QMenu*>(widget)) return menu;
+  return nullptr;
+}
+
+QString titleOf(const QMenu* menu) {
+  return menu ? menu->title().remove(QLatin1Char('&')) : QObject::tr("Window");
+}
+
+// The task of the top-level menu above `menu` (its submenus serve the same task). A
+// submenu's parent widget is the menu it was added to; a top-level menu's is the menu bar.
+ShortcutTask taskOf(const QMenu* menu) {
+  while (menu && qobject_cast<const QMenu*>(menu->parentWidget()))
+    menu = qobject_cast<const QMenu*>(menu->parentWidget());
+  const QString title = titleOf(menu);
+  if (title == QObject::tr("File")) return ShortcutTask::Files;
+  if (title == QObject::tr("View")) return ShortcutTask::View;
+  if (title == QObject::tr("Edit")) return ShortcutTask::Annotation;
+  if (title == QObject::tr("Help")) return ShortcutTask::Help;
+  return ShortcutTask::Playback;
+}
+
+QString taskName(ShortcutTask task) {
+  switch (task) {
+  case ShortcutTask::Playback: return QObject::tr("Playback");
+  case ShortcutTask::View: return QObject::tr("View");
+  case ShortcutTask::Annotation: return QObject::tr("Annotation");
+  case ShortcutTask::Files: return QObject::tr("Files");
+  case ShortcutTask::Help: return QObject::tr("Help");
+  }
+  return {};
 }
 
 void addMenuActions(const QMenu& menu, QList<QAction*>& out) {
@@ -45,44 +71,66 @@ std::vector<ShortcutRow> actionShortcutRows(const QList<QAction*>& actions) {
     const QString text = action->text().remove(QLatin1Char('&'));
     for (const QKeySequence& keys : action->shortcuts())
       if (!keys.isEmpty())
-        rows.push_back({keys.toString(QKeySequence::NativeText), text, menuOf(*action)});
+        rows.push_back({keys.toString(QKeySequence::NativeText), text,
+                        titleOf(menuOf(*action)), taskOf(menuOf(*action))});
   }
   return rows;
 }
 
 std::vector<ShortcutRow> mouseBindingRows() {
   const QString timeline = QObject::tr("Timeline"), view = QObject::tr("3D view");
+  const ShortcutTask playback = ShortcutTask::Playback, look = ShortcutTask::View,
+                     annotate = ShortcutTask::Annotation;
   return {
-      {QObject::tr("Click"), QObject::tr("Seek"), timeline},
-      {QObject::tr("Drag"), QObject::tr("Select a range (the loop range)"), timeline},
-      {QObject::tr("Drag on a tier"), QObject::tr("Create, move or resize an interval"), timeline},
-      {QObject::tr("Double-click on a tier"), QObject::tr("Set the interval's label"), timeline},
-      {QObject::tr("Wheel"), QObject::tr("Scroll the tracks up and down"), timeline},
-      {QObject::tr("Shift+Wheel"), QObject::tr("Scroll in time"), timeline},
-      {QObject::tr("Ctrl+Wheel"), QObject::tr("Zoom in time about the cursor"), timeline},
-      {QObject::tr("Left drag"), QObject::tr("Orbit"), view},
-      {QObject::tr("Right or middle drag"), QObject::tr("Pan"), view},
-      {QObject::tr("Wheel"), QObject::tr("Zoom"), view},
-      {QObject::tr("Hover"), QObject::tr("Name the joint under the cursor"), view},
+      {QObject::tr("Click"), QObject::tr("Seek"), timeline, playback},
+      {QObject::tr("Drag"), QObject::tr("Select a range (the loop range)"), timeline, playback},
+      {QObject::tr("Wheel"), QObject::tr("Scroll the tracks up and down"), timeline, playback},
+      {QObject::tr("Shift+Wheel"), QObject::tr("Scroll in time"), timeline, playback},
+      {QObject::tr("Ctrl+Wheel"), QObject::tr("Zoom in time about the cursor"), timeline, playback},
+      {QObject::tr("Click on a row's name"), QObject::tr("Fold or unfold the row"), timeline,
+       playback},
+      {QObject::tr("Left drag"), QObject::tr("Orbit"), view, look},
+      {QObject::tr("Right or middle drag"), QObject::tr("Pan"), view, look},
+      {QObject::tr("Wheel"), QObject::tr("Zoom"), view, look},
+      {QObject::tr("Hover"), QObject::tr("Name the joint under the cursor"), view, look},
+      {QObject::tr("Drag on a tier"), QObject::tr("Create, move or resize an interval"), timeline,
+       annotate},
+      {QObject::tr("Double-click on a tier"), QObject::tr("Set the interval's label"), timeline,
+       annotate},
   };
 }
 
 ShortcutsDialog::ShortcutsDialog(const std::vector<ShortcutRow>& rows, QWidget* parent)
-    : QDialog(parent), table_(new QTableWidget(int(rows.size()), 3, this)) {
+    : QDialog(parent), table_(new QTableWidget(0, 3, this)) {
   setWindowTitle(tr("Keyboard Shortcuts"));
   table_->setHorizontalHeaderLabels({tr("Keys"), tr("Does"), tr("Where")});
-  for (int r = 0; r < int(rows.size()); ++r) {
-    const ShortcutRow& row = rows[std::size_t(r)];
-    int column = 0;
-    for (const QString& text : {row.keys, row.action, row.area})
-      table_->setItem(r, column++, new QTableWidgetItem(text));
+  for (ShortcutTask task : {ShortcutTask::Playback, ShortcutTask::View, ShortcutTask::Annotation,
+                            ShortcutTask::Files, ShortcutTask::Help}) {
+    const bool any = std::any_of(rows.begin(), rows.end(),
+                                 [task](const ShortcutRow& row) { return row.task == task; });
+    if (!any) continue;
+    const int heading = table_->rowCount();
+    table_->insertRow(heading);
+    auto* title = new QTableWidgetItem(taskName(task));
+    QFont bold = title->font();
+    bold.setBold(true);
+    title->setFont(bold);
+    table_->setItem(heading, 0, title);
+    table_->setSpan(heading, 0, 1, 3);
+    for (const ShortcutRow& row : rows) {
+      if (row.task != task) continue;
+      const int r = table_->rowCount();
+      table_->insertRow(r);
+      int column = 0;
+      for (const QString& text : {row.keys, row.action, row.area})
+        table_->setItem(r, column++, new QTableWidgetItem(text));
+    }
   }
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->verticalHeader()->hide();
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->resizeColumnsToContents();
-  table_->setSortingEnabled(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* column = new QVBoxLayout(this);

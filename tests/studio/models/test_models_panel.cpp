@@ -108,7 +108,7 @@ TEST_CASE("the demo TCN synthesizes a range, and the second run comes from the c
   // The view draws it as ghost hands, the timeline has its error track.
   CHECK(window.viewport().comparePanes().empty());
   REQUIRE(window.timeline().trackCount() == 4);
-  CHECK(window.timeline().track(3).title() == "Error tcn-small");
+  CHECK(window.timeline().track(3).title() == "tcn-small");
   models.setOverlay(1, false);
   CHECK(models.ghosts().empty());
   models.setOverlay(1, true);

@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QImage>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
 #include <QWheelEvent>
@@ -136,6 +137,31 @@ TEST_CASE("rows that fit have no vertical scrolling and share the spare height",
   CHECK(view.verticalOffset() == 0);
   CHECK(view.trackRect(0).height() == view.trackRect(1).height());
   CHECK(view.trackRect(0).height() > 100);
+}
+
+TEST_CASE("a click on a row's header folds it, and it stays folded when rows are made again",
+          "[timeline]") {
+  test::studioApp();
+  TenRows rows;
+  const int open = rows.view.trackRect(2).height();
+  const QPoint header(20, rows.view.trackRect(2).center().y());
+  QMouseEvent press(QEvent::MouseButtonPress, header, rows.view.mapToGlobal(header),
+                    Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&rows.view, &press);
+  CHECK(rows.view.collapsed(QStringLiteral("row 2")));
+  CHECK(rows.view.trackRect(2).height() == TimelineView::kCollapsedHeight);
+  CHECK(rows.view.trackRect(3).height() == open);
+  CHECK(rows.presses[2] == 0); // a header click is not a press on the row's data
+  rows.view.clearTracks();
+  for (int i = 0; i < 10; ++i)
+    rows.view.addTrack(
+        std::make_unique<RecordingTrack>(QStringLiteral("row %1").arg(i), &rows.presses[i]));
+  CHECK(rows.view.trackRect(2).height() == TimelineView::kCollapsedHeight);
+  const QPoint again(20, rows.view.trackRect(2).center().y());
+  QMouseEvent second(QEvent::MouseButtonPress, again, rows.view.mapToGlobal(again),
+                     Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&rows.view, &second);
+  CHECK_FALSE(rows.view.collapsed(QStringLiteral("row 2")));
 }
 
 TEST_CASE("the waveform draws a column per device pixel", "[timeline][hidpi]") {

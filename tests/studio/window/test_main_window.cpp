@@ -18,6 +18,7 @@
 #include <QTimer>
 #include <QTreeWidget>
 #include <catch2/catch.hpp>
+#include <map>
 #include <fstream>
 
 using namespace twh::studio;
@@ -311,7 +312,9 @@ TEST_CASE("the shortcuts help lists every action's keys and About names the vers
   CHECK(listed(rows, "Space", "Play"));
   CHECK(listed(rows, "Ctrl+E", "Export Clip..."));
   CHECK(listed(rows, "Ctrl+Z", "Undo"));
-  CHECK(listed(rows, "1", "front"));
+  CHECK(listed(rows, "1", "Front"));
+  CHECK(listed(rows, "6", "Left Hand"));
+  CHECK(listed(rows, "W", "Wrist-Stabilised Hand Cameras"));
   CHECK(listed(rows, "Return", "Commit Interval"));
   CHECK(listed(rows, "Enter", "Commit Interval"));
   std::size_t shortcuts = 0;
@@ -332,7 +335,28 @@ TEST_CASE("the shortcuts help lists every action's keys and About names the vers
   help->trigger();
   auto* dialog = window.findChild<ShortcutsDialog*>();
   REQUIRE(dialog != nullptr);
-  CHECK(std::size_t(dialog->table().rowCount()) == shortcuts + 1 + mouseBindingRows().size());
+  // Every key and mouse binding once, under a heading per task (five), in task order.
+  const QTableWidget& table = dialog->table();
+  CHECK(std::size_t(table.rowCount()) == shortcuts + 1 + mouseBindingRows().size() + 5);
+  QStringList headings;
+  QString task;
+  std::map<QString, QString> taskOfAction;
+  for (int r = 0; r < table.rowCount(); ++r) {
+    if (table.columnSpan(r, 0) == 3) {
+      headings << (task = table.item(r, 0)->text());
+      continue;
+    }
+    taskOfAction[table.item(r, 1)->text()] = task;
+  }
+  CHECK(headings == QStringList{"Playback", "View", "Annotation", "Files", "Help"});
+  CHECK(taskOfAction["Play"] == "Playback");
+  CHECK(taskOfAction["Seek"] == "Playback");
+  CHECK(taskOfAction["Front"] == "View");
+  CHECK(taskOfAction["Orbit"] == "View");
+  CHECK(taskOfAction["Commit Interval"] == "Annotation");
+  CHECK(taskOfAction["Create, move or resize an interval"] == "Annotation");
+  CHECK(taskOfAction["Export Clip..."] == "Files");
+  CHECK(taskOfAction["Keyboard Shortcuts"] == "Help");
 
   REQUIRE(processUntil([&] { return !window.viewport().glDescription().isEmpty(); }));
   const QString about = aboutText(window.viewport().glDescription());
