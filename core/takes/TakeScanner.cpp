@@ -214,14 +214,6 @@ FingerCapture fingersFromName(const NameInfo& name) {
   return FingerCapture::Unknown;
 }
 
-// The folder that holds all parts of a take: the file's folder, above any bvh/, wav/,
-// tsv/, main-agent/ and interloctr/ levels of the GENEA layout.
-fs::path pairingFolder(fs::path dir) {
-  while (dir.has_filename() && std::find(kLayoutFolders.begin(), kLayoutFolders.end(),
-                                         lower(dir.filename().string())) != kLayoutFolders.end())
-    dir = dir.parent_path();
-  return dir;
-}
 
 // The number of the innermost "session{S}" folder in a generic path, as in the TWH release.
 std::optional<unsigned long> sessionOf(std::string_view dir) {
@@ -438,6 +430,13 @@ private:
 };
 
 } // namespace
+
+fs::path pairingFolder(fs::path dir) {
+  while (dir.has_filename() && std::find(kLayoutFolders.begin(), kLayoutFolders.end(),
+                                         lower(dir.filename().string())) != kLayoutFolders.end())
+    dir = dir.parent_path();
+  return dir;
+}
 
 Result<TakeScan> scanTakes(const fs::path& folder, const TakeScanLimits& limits) {
   std::vector<std::string> warnings;

@@ -62,6 +62,11 @@ struct TakeScanLimits {
 /// or cannot be listed.
 Result<TakeScan> scanTakes(const std::filesystem::path& folder, const TakeScanLimits& limits = {});
 
+/// The folder that holds all parts of a take whose file is in `dir`: `dir`, above any bvh/,
+/// wav/, tsv/, main-agent/ and interloctr/ levels of the GENEA layout. A scan of it pairs
+/// the file as a scan of the whole corpus does.
+std::filesystem::path pairingFolder(std::filesystem::path dir);
+
 /// "TWH", "GENEA2023", "GENEA2022" or "Stem".
 const char* schemeName(TakeScheme scheme);
 

@@ -113,4 +113,14 @@ void SynthesisCache::insert(const std::filesystem::path& take, const std::filesy
   entries_[{take.string(), model.string(), result->range}] = std::move(result);
 }
 
+std::shared_ptr<const SynthesisResult> SynthesisCache::widest(const std::filesystem::path& take,
+                                                              const std::filesystem::path& model) const {
+  std::shared_ptr<const SynthesisResult> best;
+  for (const auto& [key, result] : entries_)
+    if (std::get<0>(key) == take.string() && std::get<1>(key) == model.string() &&
+        (!best || result->range.count > best->range.count))
+      best = result;
+  return best;
+}
+
 } // namespace twh::studio

@@ -74,6 +74,9 @@ public:
                                               FrameRange range) const;
   void insert(const std::filesystem::path& take, const std::filesystem::path& model,
               std::shared_ptr<const SynthesisResult> result);
+  /// The result of the model on the take that covers the most frames (null: none).
+  std::shared_ptr<const SynthesisResult> widest(const std::filesystem::path& take,
+                                                const std::filesystem::path& model) const;
   std::size_t size() const { return entries_.size(); }
 
 private:

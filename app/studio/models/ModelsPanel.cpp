@@ -71,6 +71,7 @@ ModelsPanel::ModelsPanel(QWidget* parent) : QWidget(parent) {
   progress_->setRange(0, 100);
   progress_->setVisible(false);
   message_ = new QLabel(this);
+  message_->setObjectName(QStringLiteral("modelsMessage"));
   message_->setWordWrap(true);
   errors_ = new QTableWidget(0, 3, this);
   errors_->setHorizontalHeaderLabels({tr("Model"), tr("Range (deg)"), tr("Selection (deg)")});
@@ -156,6 +157,17 @@ void ModelsPanel::setTake(std::shared_ptr<const LoadedTake> take) {
   take_ = std::move(take);
   current_.clear();
   selectionStart_ = selectionEnd_ = 0.0;
+  // What was said about the previous take does not hold for this one; what was synthesized
+  // for this one before is shown again at once.
+  message_->clear();
+  int restored = 0;
+  for (const StudioModel& model : models_)
+    if (take_)
+      if (auto cached = cache_.widest(take_->files.bvh, model.file)) {
+        current_[model.file.string()] = cached;
+        ++restored;
+      }
+  if (restored > 0) message_->setText(tr("%n model result(s) from the cache", "", restored));
   refreshErrors();
   emit resultsChanged();
 }

@@ -120,9 +120,14 @@ void TakeBrowser::setSummary(const FolderSummary& summary) {
 
 void TakeBrowser::setCurrent(const std::filesystem::path& bvh) {
   for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
+    const bool open = (*it)->toolTip(kName) == QString::fromStdString(bvh.string());
     QFont font = (*it)->font(kName);
-    font.setBold((*it)->toolTip(kName) == QString::fromStdString(bvh.string()));
+    font.setBold(open);
     (*it)->setFont(kName, font);
+    if (open) {
+      tree_->setCurrentItem(*it);
+      tree_->scrollToItem(*it);
+    }
   }
 }
 

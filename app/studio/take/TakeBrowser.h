@@ -26,7 +26,9 @@ public:
   explicit TakeBrowser(QWidget* parent = nullptr);
 
   void setSummary(const FolderSummary& summary);
-  /// Marks the row of the open BVH.
+  /// The folder listed (empty: none yet).
+  const std::filesystem::path& folder() const { return summary_.folder; }
+  /// Marks the row of the open BVH in bold and makes it the current, selected row.
   void setCurrent(const std::filesystem::path& bvh);
   int takeRowCount() const;
   int unpairedCount() const { return unpaired_; }

@@ -26,12 +26,12 @@ bool sameFile(const fs::path& a, const fs::path& b) {
   return fs::equivalent(a, b, error);
 }
 
-// The take files of `bvh` as the take scanner pairs them: the scan covers the BVH's
-// folder, or the folder above a bvh/ folder (the GENEA layout keeps wav/ and tsv/ there).
-// Falls back to the BVH alone.
+// The take files of `bvh` as the take scanner pairs them, from a scan of its pairing
+// folder. Falls back to the BVH alone.
 TakeFiles pairedFiles(const fs::path& bvh) {
-  fs::path root = bvh.parent_path();
-  if (root.filename() == "bvh") root = root.parent_path();
+  // A file opened alone finds its partner (GENEA's interloctr/bvh/ beside main-agent/bvh/)
+  // as a scan of the corpus does.
+  const fs::path root = pairingFolder(bvh.parent_path());
   TakeScanLimits limits;
   limits.maxDepth = 3;
   if (auto scan = scanTakes(root.empty() ? fs::path(".") : root, limits)) {
@@ -130,6 +130,10 @@ void MainWindow::openMotionFile(const QString& path) {
         }
         addRecent(QFileInfo(path).absoluteFilePath());
         showTake(result->value());
+        // The browser lists the take's folder, as if it had been opened.
+        const fs::path folder = pairingFolder(result->value()->files.bvh.parent_path());
+        if (!sameFile(browser_->folder(), folder))
+          openFolder(QString::fromStdString(folder.string()), false);
       });
 }
 
@@ -171,6 +175,7 @@ void MainWindow::openFolder(const QString& path, bool remember) {
       [folder, summary](JobControl& control) { *summary = summarizeFolder(folder, control); },
       [this, path, summary, remember] {
         browser_->setSummary(*summary);
+        if (take_) browser_->setCurrent(take_->files.bvh);
         browserDock_->show();
         browserDock_->raise();
         if (remember) addRecent(QFileInfo(path).absoluteFilePath());

@@ -6,11 +6,14 @@
 #include "app/studio/window/MainWindow.h"
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
+#include "core/takes/DemoTakeGenerator.h"
 
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 
 using namespace twh::studio;
@@ -172,6 +175,46 @@ TEST_CASE("compare mode shows four labelled panes and the error table has number
   window.setCompareMode(false);
   CHECK(window.viewport().comparePanes().empty());
   CHECK(window.viewport().glError().isEmpty());
+}
+
+TEST_CASE("switching takes clears the dock's message and shows a take's cached results again",
+          "[models]") {
+  test::studioApp();
+  TempDir dir("models-switch");
+  twh::DemoTakeOptions options;
+  options.seconds = 3.0;
+  std::filesystem::create_directories(dir.path / "other");
+  const auto other = twh::writeDemoTake(dir.path / "other", options);
+  REQUIRE(other.ok());
+  MainWindow window(environmentIn(dir));
+  openDemo(window);
+  ModelsPanel& models = window.models();
+  runOnly(models, 1);
+  CHECK_FALSE(synthesizeAndWait(models));
+  REQUIRE(models.result(1));
+  const auto message = window.findChild<QLabel*>("modelsMessage");
+  REQUIRE(message != nullptr);
+  CHECK_FALSE(message->text().isEmpty());
+  const std::size_t rows = window.timeline().trackCount();
+
+  window.openPaths({QString::fromStdString(other->bvh.string())});
+  REQUIRE(processUntil([&] {
+    return window.take() && window.take()->files.bvh == other->bvh && !window.jobs().isRunning();
+  }));
+  CHECK(message->text().isEmpty());
+  CHECK_FALSE(models.result(1));
+  CHECK(window.viewport().comparePanes().empty());
+
+  window.openDemoTake();
+  REQUIRE(processUntil([&] {
+    return window.take() && window.take()->files.bvh != other->bvh && !window.jobs().isRunning();
+  }));
+  // Nothing pressed: the result is back, with its ghost and its error row.
+  REQUIRE(models.result(1));
+  CHECK(models.ghosts().size() == 1);
+  CHECK(window.timeline().trackCount() == rows);
+  CHECK(window.timeline().track(rows - 1).title() == "tcn-small");
+  CHECK(message->text().contains("cache"));
 }
 
 TEST_CASE("a cancelled synthesis keeps no result", "[models]") {

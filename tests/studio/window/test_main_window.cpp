@@ -10,6 +10,7 @@
 #include "core/takes/DemoTakeGenerator.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QDockWidget>
 #include <QFile>
 #include <QRegularExpression>
@@ -18,9 +19,12 @@
 #include <QTimer>
 #include <QTreeWidget>
 #include <catch2/catch.hpp>
-#include <map>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <map>
 
+namespace fs = std::filesystem;
 using namespace twh::studio;
 using twh::studio::test::environmentIn;
 using twh::studio::test::processUntil;
@@ -231,6 +235,63 @@ TEST_CASE("a folder lists its takes and unpaired files and opens its first take"
   CHECK(window.browser().tree().topLevelItem(1)->text(3) == "no");
   CHECK(window.take()->files.name == "take1");
   REQUIRE(window.take()->audio);
+}
+
+TEST_CASE("a GENEA main-agent BVH opened as a file pairs its interlocutor, as its folder does, "
+          "and the browser lists that folder with the take marked",
+          "[window]") {
+  test::studioApp();
+  TempDir dir("genea");
+  twh::DemoTakeOptions options;
+  options.seconds = 2.0;
+  fs::create_directories(dir.path / "demo");
+  const auto demo = twh::writeDemoTake(dir.path / "demo", options);
+  REQUIRE(demo.ok());
+  const fs::path split = dir.path / "val";
+  for (const char* role : {"main-agent", "interloctr"}) {
+    fs::create_directories(split / role / "bvh");
+    fs::copy_file(demo->bvh, split / role / "bvh" / "val_2023_v0_000_main-agent.bvh");
+  }
+  fs::rename(split / "interloctr" / "bvh" / "val_2023_v0_000_main-agent.bvh",
+             split / "interloctr" / "bvh" / "val_2023_v0_000_interloctr.bvh");
+  const fs::path main = split / "main-agent" / "bvh" / "val_2023_v0_000_main-agent.bvh";
+  MainWindow window(environmentIn(dir));
+  window.show();
+  window.openPaths({QString::fromStdString(main.string())});
+  REQUIRE(processUntil([&] {
+    return window.take() && !window.jobs().isRunning() && !window.folderJobs().isRunning() &&
+           window.browser().takeRowCount() > 0;
+  }));
+  REQUIRE(window.take()->partner);
+  CHECK(window.take()->files.partnerBvh);
+  CHECK(window.viewport().scene().characters.size() == 2);
+  CHECK(fs::equivalent(window.browser().folder(), split));
+  // The open take's row is the current one.
+  const QTreeWidgetItem* current = window.browser().tree().currentItem();
+  REQUIRE(current != nullptr);
+  CHECK(current->font(0).bold());
+}
+
+TEST_CASE("the timeline dock's height is remembered", "[window]") {
+  test::studioApp();
+  TempDir dir("dock-height");
+  const StudioEnvironment environment = environmentIn(dir);
+  int chosen = 0;
+  {
+    MainWindow window(environment);
+    window.show();
+    QApplication::processEvents();
+    auto* dock = window.findChild<QDockWidget*>("timelineDock");
+    window.resizeDocks({dock}, {520}, Qt::Vertical);
+    QApplication::processEvents();
+    chosen = dock->height();
+    CHECK(chosen > 450);
+    window.close();
+  }
+  MainWindow window(environment);
+  window.show();
+  QApplication::processEvents();
+  CHECK(std::abs(window.findChild<QDockWidget*>("timelineDock")->height() - chosen) <= 4);
 }
 
 TEST_CASE("window layout is restored, and a corrupt settings file is tolerated", "[window]") {
