@@ -1,15 +1,15 @@
 #pragma once
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "tests/support/TempDir.h"
 
 #include <array>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
 /// What one run of build/bin/twh printed and returned.
 struct TwhRun {
@@ -36,3 +36,13 @@ inline TwhRun runTwh(const std::string& args) {
   std::filesystem::remove(errFile);
   return run;
 }
+
+/// A temporary folder (named after `name`) holding what `twh demo FOLDER/<into> <options>`
+/// wrote; a test process makes it once (a function-static) and it is removed at exit.
+struct DemoTakesFolder : twh::test::TempDir {
+  DemoTakesFolder(const std::string& name, const std::string& options, const std::string& into = "")
+      : TempDir(name) {
+    const auto takes = into.empty() ? path() : path() / into;
+    REQUIRE(runTwh("demo " + takes.string() + " " + options).status == 0);
+  }
+};

@@ -1,21 +1,14 @@
-#include <catch2/catch.hpp>
+#include "tests/app/TwhProcess.h"
+#include "tests/support/TextFiles.h"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
-
-#include "tests/app/TwhProcess.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 constexpr const char* kSidecar = R"({
   "format": "twh-annotations",
@@ -38,15 +31,11 @@ constexpr const char* kSidecar = R"({
 )";
 
 /// A 2-second demo take with a hand-written sidecar beside its BVH, removed at the end.
-struct TakeFolder {
-  fs::path path = fs::temp_directory_path() / ("twh-annotations-cli-" + std::to_string(::getpid()));
-  fs::path sidecar = path / "take1_hasFingers_deep101_scale_local.annotations.json";
-  TakeFolder() {
-    fs::remove_all(path);
-    REQUIRE(runTwh("demo " + path.string() + " --seconds 2 --takes 1 --seed 3").status == 0);
+struct TakeFolder : DemoTakesFolder {
+  fs::path sidecar = path() / "take1_hasFingers_deep101_scale_local.annotations.json";
+  TakeFolder() : DemoTakesFolder("annotations-cli", "--seconds 2 --takes 1 --seed 3") {
     std::ofstream(sidecar) << kSidecar;
   }
-  ~TakeFolder() { fs::remove_all(path); }
 };
 
 } // namespace
@@ -54,52 +43,53 @@ struct TakeFolder {
 TEST_CASE("twh annotations convert: json -> eaf pairs the take's WAV, eaf -> json gives the "
           "sidecar back") {
   TakeFolder take;
-  const fs::path eaf = take.path / "take1.eaf";
+  const fs::path eaf = take.path() / "take1.eaf";
   const TwhRun toEaf = runTwh("annotations convert " + take.sidecar.string() + " " + eaf.string());
   INFO(toEaf.err);
   REQUIRE(toEaf.status == 0);
-  CHECK_THAT(toEaf.out, Catch::Contains("media " + (take.path / "take1_deep101.wav").string()));
+  CHECK_THAT(toEaf.out, Catch::Contains("media " + (take.path() / "take1_deep101.wav").string()));
   CHECK_THAT(toEaf.out, Catch::Contains("wrote " + eaf.string() + ": 2 tiers, 5 intervals"));
-  CHECK(fs::is_regular_file(take.path / "take1.features.csv"));
-  const std::string eafText = readFile(eaf);
+  CHECK(fs::is_regular_file(take.path() / "take1.features.csv"));
+  const std::string eafText = twh::test::readText(eaf);
   CHECK_THAT(eafText, Catch::Contains("RELATIVE_MEDIA_URL=\"./take1_deep101.wav\""));
   CHECK_THAT(eafText, Catch::Contains("RELATIVE_LINK_URL=\"./take1.features.csv\""));
 
-  const fs::path back = take.path / "back.json";
+  const fs::path back = take.path() / "back.json";
   const TwhRun toJson = runTwh("annotations convert " + eaf.string() + " " + back.string());
   REQUIRE(toJson.status == 0);
   CHECK(toJson.err.empty());
-  CHECK(nlohmann::json::parse(readFile(back)) == nlohmann::json::parse(kSidecar));
+  CHECK(nlohmann::json::parse(twh::test::readText(back)) == nlohmann::json::parse(kSidecar));
 
   const TwhRun noMedia = runTwh("annotations convert " + take.sidecar.string() + " " +
-                          (take.path / "bare.eaf").string() + " --no-wav");
+                                (take.path() / "bare.eaf").string() + " --no-wav");
   REQUIRE(noMedia.status == 0);
-  CHECK_THAT(readFile(take.path / "bare.eaf"), !Catch::Contains("MEDIA_DESCRIPTOR"));
-  CHECK_FALSE(fs::exists(take.path / "bare.features.csv"));
+  CHECK_THAT(twh::test::readText(take.path() / "bare.eaf"), !Catch::Contains("MEDIA_DESCRIPTOR"));
+  CHECK_FALSE(fs::exists(take.path() / "bare.features.csv"));
 }
 
 TEST_CASE("twh annotations convert: TextGrid and CSV") {
   TakeFolder take;
-  const fs::path grid = take.path / "take1.TextGrid";
+  const fs::path grid = take.path() / "take1.TextGrid";
   REQUIRE(runTwh("annotations convert " + take.sidecar.string() + " " + grid.string()).status == 0);
-  CHECK_THAT(readFile(grid),
+  CHECK_THAT(twh::test::readText(grid),
              Catch::StartsWith("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n"));
-  const fs::path back = take.path / "back.json";
+  const fs::path back = take.path() / "back.json";
   REQUIRE(runTwh("annotations convert " + grid.string() + " " + back.string()).status == 0);
-  const auto json = nlohmann::json::parse(readFile(back));
+  const auto json = nlohmann::json::parse(twh::test::readText(back));
   REQUIRE(json["tiers"].size() == 2);
   CHECK(json["tiers"][0]["intervals"].size() == 4);
   CHECK(json["tiers"][0]["intervals"][3] ==
         nlohmann::json{{"start_ms", 1500}, {"end_ms", 1600}, {"label", "stroke"}});
 
-  const fs::path csv = take.path / "take1.csv";
+  const fs::path csv = take.path() / "take1.csv";
   REQUIRE(runTwh("annotations convert " + take.sidecar.string() + " " + csv.string()).status == 0);
-  CHECK(readFile(csv) == "tier,start_s,end_s,label,note\n"
-                         "gesture phase,0.000,0.300,rest,\n"
-                         "gesture phase,0.300,0.800,preparation,\"quick, \"\"sharp\"\"\"\n"
-                         "gesture phase,0.800,1.100,stroke,\n"
-                         "gesture phase,1.500,1.600,stroke,\n"
-                         "capture quality,0.100,0.150,marker swap,\n");
+  CHECK(twh::test::readText(csv) ==
+        "tier,start_s,end_s,label,note\n"
+        "gesture phase,0.000,0.300,rest,\n"
+        "gesture phase,0.300,0.800,preparation,\"quick, \"\"sharp\"\"\"\n"
+        "gesture phase,0.800,1.100,stroke,\n"
+        "gesture phase,1.500,1.600,stroke,\n"
+        "capture quality,0.100,0.150,marker swap,\n");
 }
 
 TEST_CASE("twh annotations stats counts per tier and label") {

@@ -11,19 +11,9 @@ namespace fs = std::filesystem;
 namespace {
 
 /// A folder with two 4-second demo takes, made once per test process and removed at exit.
-struct DemoFolder {
-  fs::path path = fs::temp_directory_path() / ("twh-cli-demo-" + std::to_string(::getpid()));
-  DemoFolder() {
-    fs::remove_all(path);
-    const TwhRun run = runTwh("demo " + path.string() + " --seconds 4 --takes 2 --seed 7");
-    REQUIRE(run.status == 0);
-  }
-  ~DemoFolder() { fs::remove_all(path); }
-};
-
 const fs::path& demoDir() {
-  static const DemoFolder folder;
-  return folder.path;
+  static const DemoTakesFolder folder("cli-demo", "--seconds 4 --takes 2 --seed 7");
+  return folder.path();
 }
 
 std::string demoBvh() {

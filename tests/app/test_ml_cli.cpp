@@ -14,20 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Folder {
-  fs::path path = fs::temp_directory_path() / ("twh-ml-cli-" + std::to_string(::getpid()));
-  Folder() {
-    fs::remove_all(path);
-    REQUIRE(
-        runTwh("demo " + (path / "takes").string() + " --seconds 12 --takes 3 --seed 3").status ==
-        0);
-  }
-  ~Folder() { fs::remove_all(path); }
-};
-
 const fs::path& folder() {
-  static const Folder f;
-  return f.path;
+  static const DemoTakesFolder f("ml-cli", "--seconds 12 --takes 3 --seed 3", "takes");
+  return f.path();
 }
 
 } // namespace

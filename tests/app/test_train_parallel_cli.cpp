@@ -1,5 +1,6 @@
 #include "core/models/ModelFileFormat.h"
 #include "tests/app/TwhProcess.h"
+#include "tests/support/TextFiles.h"
 
 #include <arpa/inet.h>
 #include <catch2/catch.hpp>
@@ -18,20 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Folder {
-  fs::path path = fs::temp_directory_path() / ("twh-train-parallel-" + std::to_string(::getpid()));
-  Folder() {
-    fs::remove_all(path);
-    REQUIRE(
-        runTwh("demo " + (path / "takes").string() + " --seconds 40 --takes 3 --seed 5").status ==
-        0);
-  }
-  ~Folder() { fs::remove_all(path); }
-};
-
 const fs::path& folder() {
-  static const Folder f;
-  return f.path;
+  static const DemoTakesFolder f("train-parallel", "--seconds 40 --takes 3 --seed 5", "takes");
+  return f.path();
 }
 
 std::string trainArgs(const std::string& out, int epochs = 2) {
@@ -73,11 +63,6 @@ pid_t startTwhMl(const std::string& args, const fs::path& err) {
   std::freopen("/dev/null", "w", stdout);
   ::execv((std::string(TWH_BIN_DIR) + "/twh-ml").c_str(), argv.data());
   ::_exit(127);
-}
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 } // namespace
@@ -134,12 +119,12 @@ TEST_CASE("killing one rank makes the other exit non-zero within the timeout, na
   const pid_t rank0 = startTwhMl(common + " --rank 0", err0);
   const pid_t rank1 = startTwhMl(common + " --rank 1", err1);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (readText(err0).find("epoch 1/") == std::string::npos &&
+  while (twh::test::readText(err0).find("epoch 1/") == std::string::npos &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  INFO(readText(err0));
-  INFO(readText(err1));
-  REQUIRE(readText(err0).find("epoch 1/") != std::string::npos);
+  INFO(twh::test::readText(err0));
+  INFO(twh::test::readText(err1));
+  REQUIRE(twh::test::readText(err0).find("epoch 1/") != std::string::npos);
   ::kill(rank1, SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
   int raw = 0;
@@ -150,7 +135,7 @@ TEST_CASE("killing one rank makes the other exit non-zero within the timeout, na
       std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
   if (seconds >= 30) ::kill(rank0, SIGKILL), ::waitpid(rank0, &raw, 0);
   ::waitpid(rank1, nullptr, 0);
-  const std::string text = readText(err0);
+  const std::string text = twh::test::readText(err0);
   INFO(text);
   CHECK(seconds < 15.0);
   REQUIRE(WIFEXITED(raw));

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "tests/support/TempDir.h"
+
 #include <QImage>
 #include <QRect>
 #include <algorithm>
@@ -10,17 +12,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
-
-/// A folder for one test process's outputs, removed at exit.
-struct ScratchFolder {
-  std::filesystem::path path;
-  explicit ScratchFolder(const std::string& name)
-      : path(std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~ScratchFolder() { std::filesystem::remove_all(path); }
-};
 
 /// What a shell command printed on stdout.
 inline std::string commandOutput(const std::string& command) {

@@ -30,8 +30,9 @@ render::OffscreenRenderer& renderer() {
   return *gl.renderer;
 }
 
-ScratchFolder& scratch() {
-  static ScratchFolder folder("twh-export-test");
+/// The folder of this process's outputs, removed at exit.
+const twh::test::TempDir& scratch() {
+  static const twh::test::TempDir folder("export");
   return folder;
 }
 
@@ -56,7 +57,7 @@ ExportSettings smallClip(double from, double to, const std::string& out) {
   settings.to = to;
   settings.width = 640;
   settings.height = 360;
-  settings.out = scratch().path / out;
+  settings.out = scratch().path() / out;
   return settings;
 }
 
@@ -138,7 +139,7 @@ TEST_CASE("an overlay draws each model's hands over the take") {
 
 TEST_CASE("cancelling an export leaves nothing behind") {
   const ExportInput input = demoInput();
-  fs::create_directories(scratch().path / "cancel");
+  fs::create_directories(scratch().path() / "cancel");
   const ExportSettings settings = smallClip(0.0, 3.0, "cancel/clip.mp4");
   std::atomic<bool> cancel{false};
   ExportControl control;
@@ -147,7 +148,7 @@ TEST_CASE("cancelling an export leaves nothing behind") {
   auto summary = exportClip(input, settings, renderer(), control);
   REQUIRE_FALSE(summary.ok());
   CHECK(summary.error().text() == kExportCancelled);
-  CHECK(fs::is_empty(scratch().path / "cancel"));
+  CHECK(fs::is_empty(scratch().path() / "cancel"));
 }
 
 TEST_CASE("MPEG-4 part 2 is the other codec") {
@@ -168,7 +169,7 @@ TEST_CASE("a PNG sequence has one image per frame and the cut audio") {
   const ExportInput input = demoInput();
   ExportSettings settings = smallClip(1.0, 1.5, "");
   settings.out.clear();
-  settings.pngDir = scratch().path / "frames";
+  settings.pngDir = scratch().path() / "frames";
   settings.fps = 10;
   REQUIRE(exportClip(input, settings, renderer()).ok());
   std::vector<std::string> names;
@@ -187,7 +188,7 @@ TEST_CASE("a PNG sequence has one image per frame and the cut audio") {
                                     input.audio->samples.begin() + 24000);
   for (std::size_t i = 0; i < expected.size(); i += 997)
     CHECK(audio->samples[i] == Approx(expected[i]).margin(1.0 / 32767));
-  settings.pngDir = scratch().path / "frames";
+  settings.pngDir = scratch().path() / "frames";
   auto again = exportClip(input, settings, renderer());
   REQUIRE_FALSE(again.ok());
   CHECK_THAT(again.error().text(), Catch::Contains("already exists"));
@@ -214,14 +215,15 @@ TEST_CASE("annotation labels are burnt in at the top right, and only when asked 
   ExportSettings settings = smallClip(1.0, 1.1, "");
   settings.out.clear();
   settings.fps = 10;
-  settings.pngDir = scratch().path / "plain";
+  settings.pngDir = scratch().path() / "plain";
   REQUIRE(exportClip(input, settings, renderer()).ok());
   settings.burnInAnnotations = true;
-  settings.pngDir = scratch().path / "labelled";
+  settings.pngDir = scratch().path() / "labelled";
   REQUIRE(exportClip(input, settings, renderer()).ok());
-  const QImage plain(QString::fromStdString((scratch().path / "plain/frame_000000.png").string()));
+  const QImage plain(
+      QString::fromStdString((scratch().path() / "plain/frame_000000.png").string()));
   const QImage labelled(
-      QString::fromStdString((scratch().path / "labelled/frame_000000.png").string()));
+      QString::fromStdString((scratch().path() / "labelled/frame_000000.png").string()));
   REQUIRE(plain.size() == labelled.size());
   int topRight = 0, elsewhere = 0;
   for (int y = 0; y < plain.height(); ++y)
@@ -243,7 +245,7 @@ TEST_CASE("an MP4 decodes to the colours it was given") {
     for (int y = 0; y < 64; ++y)
       for (int x = 0; x < 64; ++x)
         frame.setPixelColor(int(i) * 64 + x, y, colours[i]);
-  const fs::path out = scratch().path / "patches.mp4";
+  const fs::path out = scratch().path() / "patches.mp4";
   auto writer = Mp4Writer::open(out, {384, 64, 10.0, VideoCodec::H264, 8}, std::nullopt);
   REQUIRE(writer.ok());
   for (int i = 0; i < 3; ++i)
@@ -261,7 +263,7 @@ TEST_CASE("an MP4 decodes to the colours it was given") {
 }
 
 TEST_CASE("a frame of the wrong format is refused") {
-  const fs::path out = scratch().path / "wrong-format.mp4";
+  const fs::path out = scratch().path() / "wrong-format.mp4";
   auto writer = Mp4Writer::open(out, {64, 64, 10.0, VideoCodec::H264, 20}, std::nullopt);
   REQUIRE(writer.ok());
   const QImage argb(64, 64, QImage::Format_ARGB32);

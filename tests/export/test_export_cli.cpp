@@ -6,16 +6,16 @@ namespace fs = std::filesystem;
 namespace {
 
 /// A 4-second demo take (BVH and WAV) and three other takes as models, made once per process.
-struct DemoFolder : ScratchFolder {
-  DemoFolder() : ScratchFolder("twh-export-cli") {
-    REQUIRE(runTwh("demo " + path.string() + " --seconds 4 --takes 4 --seed 5").status == 0);
+struct DemoFolder : twh::test::TempDir {
+  DemoFolder() : TempDir("export-cli") {
+    REQUIRE(runTwh("demo " + path().string() + " --seconds 4 --takes 4 --seed 5").status == 0);
   }
   std::string take(int n = 1) const {
-    return (path / ("take" + std::to_string(n) + "_hasFingers_deep10" + std::to_string(n) +
-                    "_scale_local.bvh"))
+    return (path() / ("take" + std::to_string(n) + "_hasFingers_deep10" + std::to_string(n) +
+                      "_scale_local.bvh"))
         .string();
   }
-  std::string wav() const { return (path / "take1_deep101.wav").string(); }
+  std::string wav() const { return (path() / "take1_deep101.wav").string(); }
 };
 
 const DemoFolder& demo() {
@@ -30,7 +30,7 @@ std::string exportArgs(const std::string& extra) {
 } // namespace
 
 TEST_CASE("twh export writes a clip with audio and reports it") {
-  const fs::path out = demo().path / "clip.mp4";
+  const fs::path out = demo().path() / "clip.mp4";
   const TwhRun run =
       runTwh(exportArgs("--size 640x360 --from 1 --to 2 --fps 15 --model " + demo().take(2) +
                         " --layout overlay --camera side --out " + out.string()));
@@ -45,7 +45,7 @@ TEST_CASE("twh export writes a clip with audio and reports it") {
 }
 
 TEST_CASE("twh export refuses bad options with clear errors and writes nothing") {
-  const fs::path out = demo().path / "refused.mp4";
+  const fs::path out = demo().path() / "refused.mp4";
   const std::string to = " --out " + out.string();
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--from 3 --to 5" + to,
@@ -88,7 +88,7 @@ TEST_CASE("twh export refuses bad options with clear errors and writes nothing")
     CHECK_THAT(run.err, Catch::Contains(message));
   }
   CHECK_FALSE(fs::exists(out));
-  const TwhRun missing = runTwh("export --bvh " + (demo().path / "none.bvh").string() + to);
+  const TwhRun missing = runTwh("export --bvh " + (demo().path() / "none.bvh").string() + to);
   CHECK(missing.status == 2);
   CHECK_THAT(missing.err, Catch::Contains("none.bvh"));
 }
@@ -101,7 +101,7 @@ TEST_CASE("twh export burns in the labels of the take's annotations sidecar") {
     file << R"({"format": "twh-annotations", "version": 1, "tiers": [{"name": "gesture", )"
          << R"("intervals": [{"start_ms": 0, "end_ms": 2000, "label": "beat"}]}]})";
   }
-  const fs::path out = demo().path / "labelled";
+  const fs::path out = demo().path() / "labelled";
   const TwhRun run = runTwh("export --bvh " + take.string() +
                             " --to 0.2 --fps 10 --burn-in annotation --png-dir " + out.string());
   INFO(run.err);
@@ -114,13 +114,13 @@ TEST_CASE("twh render and twh export draw a --character model on the take's skel
   const std::string data = std::string(TWH_TEST_DATA) + "/character/";
   const std::string input =
       "--bvh " + data + "three-joint.bvh --character " + data + "three-joint.gltf ";
-  const fs::path png = demo().path / "column.png";
+  const fs::path png = demo().path() / "column.png";
   const TwhRun render =
       runTwh("render " + input + "--frame 1 --size 320x240 --no-floor --out " + png.string());
   INFO(render.err);
   REQUIRE(render.status == 0);
   CHECK(QImage(QString::fromStdString(png.string())).size() == QSize(320, 240));
-  const fs::path mp4 = demo().path / "column.mp4";
+  const fs::path mp4 = demo().path() / "column.mp4";
   const TwhRun clip = runTwh("export " + input + "--fps 90 --size 640x360 --out " + mp4.string());
   INFO(clip.err);
   REQUIRE(clip.status == 0);
@@ -128,7 +128,7 @@ TEST_CASE("twh render and twh export draw a --character model on the take's skel
 }
 
 TEST_CASE("twh export synthesises a model file's fingers with twh-ml and overlays them") {
-  const fs::path out = demo().path / "synthesised.mp4";
+  const fs::path out = demo().path() / "synthesised.mp4";
   const std::string model = std::string(TWH_RESOURCE_DIR) + "/models/tcn-small.twhm";
   const TwhRun run = runTwh(exportArgs("--size 640x360 --to 0.5 --layout overlay --model " + model +
                                        " --out " + out.string()));
@@ -136,8 +136,8 @@ TEST_CASE("twh export synthesises a model file's fingers with twh-ml and overlay
   REQUIRE(run.status == 0);
   CHECK(probeStreams(out)[0]["nb_read_frames"] == "15");
   const TwhRun broken = runTwh(exportArgs("--to 0.5 --model " + demo().wav() + ".twhm --out " +
-                                          (demo().path / "none.mp4").string()));
+                                          (demo().path() / "none.mp4").string()));
   CHECK(broken.status == 2);
   CHECK_THAT(broken.err, Catch::Contains(".twhm: twh-ml synth failed on "));
-  CHECK_FALSE(fs::exists(demo().path / "none.mp4"));
+  CHECK_FALSE(fs::exists(demo().path() / "none.mp4"));
 }

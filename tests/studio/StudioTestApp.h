@@ -1,6 +1,7 @@
 #pragma once
 
 #include "app/studio/window/MainWindow.h"
+#include "tests/support/TempDir.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -36,27 +37,14 @@ inline bool processUntil(const std::function<bool()>& done, int timeoutMs = 3000
   return done();
 }
 
-/// A fresh folder under the system's temporary directory, removed afterwards.
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() /
-             ("twh-test-studio-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-};
+using twh::test::TempDir;
 
 /// Settings and cache inside `dir` and no audio outputs (silent playback), so a test never
 /// touches the user's files or sound device.
 inline StudioEnvironment environmentIn(const TempDir& dir) {
   StudioEnvironment environment;
-  environment.settingsFile = QString::fromStdString((dir.path / "studio.ini").string());
-  environment.cacheFolder = QString::fromStdString((dir.path / "cache").string());
+  environment.settingsFile = QString::fromStdString((dir.path() / "studio.ini").string());
+  environment.cacheFolder = QString::fromStdString((dir.path() / "cache").string());
   return environment;
 }
 

@@ -3,9 +3,6 @@
 #include "core/annotations/TierTemplates.h"
 
 #include <catch2/catch.hpp>
-#include <fstream>
-#include <random>
-#include <unistd.h>
 
 namespace twh::test {
 
@@ -35,41 +32,6 @@ AnnotationDocument richDocument() {
   REQUIRE(document.addTier(words));
   REQUIRE(document.addTier(Tier{"empty", "", std::nullopt, {}}));
   return document;
-}
-
-ScratchDir::ScratchDir() {
-  std::random_device entropy;
-  path_ = std::filesystem::temp_directory_path() /
-          ("twh-annotations-" + std::to_string(::getpid()) + "-" + std::to_string(entropy()));
-  std::filesystem::create_directories(path_);
-}
-
-ScratchDir::~ScratchDir() {
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
-}
-
-std::string readFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-int checkMalformedCorpus(const std::string& folder, const std::string& extension,
-                         const std::function<std::string(const std::filesystem::path&)>& read) {
-  const auto dir = std::filesystem::path(TWH_TEST_DATA) / "malformed" / folder;
-  int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != extension) continue;
-    const auto expectedPath = std::filesystem::path(entry.path()).replace_extension(".expected");
-    INFO(entry.path().filename().string());
-    REQUIRE(std::filesystem::exists(expectedPath));
-    std::string expected = readFile(expectedPath);
-    while (!expected.empty() && expected.back() == '\n')
-      expected.pop_back();
-    CHECK(read(entry.path()) == entry.path().string() + expected);
-    ++checked;
-  }
-  return checked;
 }
 
 } // namespace twh::test

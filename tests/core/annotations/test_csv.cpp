@@ -1,5 +1,7 @@
 #include "AnnotationSamples.h"
 #include "core/annotations/AnnotationCsv.h"
+#include "tests/support/TempDir.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 
@@ -26,7 +28,7 @@ TEST_CASE("the CSV export has one row per interval with exact seconds") {
   CHECK_THAT(csv, Catch::Contains(
                       "\ncapture quality,1.200,1.256,marker swap,\"RightHand, frames 108-113\"\n"));
   CHECK_THAT(csv, Catch::EndsWith("\"words, spoken\",0.300,0.777,naïve «quote»,\n"));
-  test::ScratchDir dir;
+  test::TempDir dir;
   REQUIRE(writeAnnotationsCsv(dir / "a.csv", test::richDocument()));
-  CHECK(test::readFile(dir / "a.csv") == csv);
+  CHECK(test::readText(dir / "a.csv") == csv);
 }

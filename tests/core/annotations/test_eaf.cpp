@@ -1,6 +1,9 @@
 #include "AnnotationSamples.h"
 #include "core/annotations/EafFormat.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TempDir.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -23,7 +26,7 @@ std::string validateWithXmllint(const fs::path& eaf, bool& valid) {
                               "' '" + eaf.string() + "' 2> '" + log.string() + "'";
   const int status = std::system(command.c_str());
   valid = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  std::string output = test::readFile(log);
+  std::string output = test::readText(log);
   fs::remove(log);
   return output;
 }
@@ -46,7 +49,7 @@ TEST_CASE("xmllint is installed (scripts/install-deps: libxml2-utils)") {
 }
 
 TEST_CASE("an exported EAF validates against EAFv3.0.xsd and re-imports unchanged") {
-  test::ScratchDir dir;
+  test::TempDir dir;
   const AnnotationDocument document = test::richDocument();
   const fs::path eaf = dir / "take1.eaf";
   auto written = writeEaf(eaf, document, std::nullopt);
@@ -70,7 +73,7 @@ TEST_CASE("an exported EAF validates against EAFv3.0.xsd and re-imports unchange
 
 TEST_CASE(
     "the export declares media, the linked feature CSV and the vocabularies in EAF 3.0 form") {
-  test::ScratchDir dir;
+  test::TempDir dir;
   DemoTakeOptions options;
   options.seconds = 2.0;
   auto take = writeDemoTake(dir.path(), options);
@@ -86,7 +89,7 @@ TEST_CASE(
   INFO(log);
   CHECK(valid);
 
-  const std::string text = test::readFile(eaf);
+  const std::string text = test::readText(eaf);
   CHECK_THAT(text, Catch::Contains(
                        "MIME_TYPE=\"audio/x-wav\" RELATIVE_MEDIA_URL=\"../take1_deep101.wav\""));
   CHECK_THAT(text, Catch::Contains("MEDIA_URL=\"" + fileUrl(take->wav) + "\""));
@@ -120,7 +123,7 @@ TEST_CASE(
 }
 
 TEST_CASE("a missing WAV is refused and nothing is written") {
-  test::ScratchDir dir;
+  test::TempDir dir;
   auto written = writeEaf(dir / "x.eaf", test::richDocument(), dir / "missing.wav");
   REQUIRE_FALSE(written);
   CHECK_THAT(written.error().text(), Catch::Contains("missing.wav"));
@@ -172,7 +175,7 @@ TEST_CASE("the real ELAN sample imports its time-aligned tiers and reports the r
 TEST_CASE("the ELAN sample survives EAF -> model -> EAF: tiers, intervals and vocabularies kept") {
   auto first = readEaf(kEafData / "sample_3.0.eaf");
   REQUIRE(first);
-  test::ScratchDir dir;
+  test::TempDir dir;
   REQUIRE(writeEaf(dir / "again.eaf", first->document, std::nullopt));
   bool valid = false;
   const std::string log = validateWithXmllint(dir / "again.eaf", valid);
@@ -185,9 +188,7 @@ TEST_CASE("the ELAN sample survives EAF -> model -> EAF: tiers, intervals and vo
 }
 
 TEST_CASE("every malformed EAF is refused with its expected message") {
-  const int checked = test::checkMalformedCorpus("eaf", ".eaf", [](const fs::path& file) {
-    auto read = readEaf(file);
-    return read ? std::string("(accepted)") : read.error().text();
-  });
+  const int checked = test::checkMalformedCorpus(
+      "eaf", ".eaf", [](const fs::path& file) { return test::errorText(readEaf(file)); });
   CHECK(checked >= 8);
 }

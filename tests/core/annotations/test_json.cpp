@@ -1,5 +1,8 @@
 #include "AnnotationSamples.h"
 #include "core/annotations/AnnotationJson.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TempDir.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <csignal>
@@ -21,7 +24,7 @@ TEST_CASE("the sidecar round trip is exact, in memory and through the file") {
   CHECK(*parsed == document);
   CHECK(annotationsToJson(*parsed) == text);
 
-  test::ScratchDir dir;
+  test::TempDir dir;
   const fs::path file = annotationSidecarPath(dir / "take1_hasFingers_deep101_scale_local.bvh");
   CHECK(file.filename() == "take1_hasFingers_deep101_scale_local.annotations.json");
   REQUIRE(writeAnnotationsJson(file, document));
@@ -31,12 +34,12 @@ TEST_CASE("the sidecar round trip is exact, in memory and through the file") {
 }
 
 TEST_CASE("a failed save leaves the previous sidecar intact and no temporary file") {
-  test::ScratchDir dir;
+  test::TempDir dir;
   const fs::path file = dir / "take.annotations.json";
   AnnotationDocument small;
   REQUIRE(small.addTier(Tier{"t", "", std::nullopt, {{0, 10, "a", ""}}}));
   REQUIRE(writeAnnotationsJson(file, small));
-  const std::string before = test::readFile(file);
+  const std::string before = test::readText(file);
 
   AnnotationDocument large;
   Tier many{"many", "", std::nullopt, {}};
@@ -58,7 +61,7 @@ TEST_CASE("a failed save leaves the previous sidecar intact and no temporary fil
   REQUIRE(::waitpid(child, &status, 0) == child);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 3);
-  CHECK(test::readFile(file) == before);
+  CHECK(test::readText(file) == before);
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir.path()))
     names.push_back(entry.path().filename().string());
@@ -85,8 +88,7 @@ TEST_CASE("a newer version is refused, an older shape of fields is checked field
 
 TEST_CASE("every malformed sidecar is refused with its expected message") {
   const int checked = test::checkMalformedCorpus("json", ".json", [](const fs::path& file) {
-    auto read = readAnnotationsJson(file);
-    return read ? std::string("(accepted)") : read.error().text();
+    return test::errorText(readAnnotationsJson(file));
   });
   CHECK(checked >= 15);
 }

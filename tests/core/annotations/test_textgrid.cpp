@@ -1,5 +1,7 @@
 #include "AnnotationSamples.h"
 #include "core/annotations/TextGridFormat.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TempDir.h"
 
 #include <catch2/catch.hpp>
 
@@ -26,7 +28,7 @@ AnnotationDocument textGridView(const AnnotationDocument& document) {
 
 TEST_CASE("json -> TextGrid -> json keeps every labelled interval exactly") {
   const AnnotationDocument document = test::richDocument();
-  test::ScratchDir dir;
+  test::TempDir dir;
   REQUIRE(writeTextGrid(dir / "take.TextGrid", document));
   auto imported = readTextGrid(dir / "take.TextGrid");
   REQUIRE(imported);
@@ -85,8 +87,7 @@ TEST_CASE("the short format, UTF-16 and point tiers read too") {
 
 TEST_CASE("every malformed TextGrid is refused with its expected message") {
   const int checked = test::checkMalformedCorpus("textgrid", ".TextGrid", [](const fs::path& file) {
-    auto read = readTextGrid(file);
-    return read ? std::string("(accepted)") : read.error().text();
+    return test::errorText(readTextGrid(file));
   });
   CHECK(checked >= 8);
 }

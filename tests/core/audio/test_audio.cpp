@@ -1,15 +1,15 @@
+#include "core/audio/Audio.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TempDir.h"
+
 #include <catch2/catch.hpp>
-
-#include <sndfile.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sndfile.h>
 #include <string>
+#include <unistd.h>
 #include <vector>
-
-#include "core/audio/Audio.h"
 
 using namespace twh;
 namespace fs = std::filesystem;
@@ -17,8 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("twh-audio-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  static const test::TempDir dir("audio");
   return dir / name;
 }
 
@@ -120,20 +119,9 @@ TEST_CASE("unreadable, non-audio and empty files are refused by name") {
 }
 
 TEST_CASE("every file of the malformed audio corpus is refused with its expected message") {
-  const fs::path dir = fs::path(TWH_TEST_DATA) / "malformed" / "audio";
-  int checked = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const fs::path expectedPath = fs::path(entry.path()).replace_extension(".expected");
-    if (entry.path().extension() == ".expected" || !fs::exists(expectedPath)) continue;
-    INFO(entry.path().filename().string());
-    std::ifstream in(expectedPath);
-    std::string expected;
-    std::getline(in, expected);
-    auto audio = readAudio(entry.path());
-    REQUIRE_FALSE(audio.ok());
-    CHECK(audio.error().text() == entry.path().string() + expected);
-    ++checked;
-  }
+  // Every file with a .expected: claims_20_hours.flac, which has none, is read (next case).
+  const int checked = test::checkMalformedCorpus(
+      "audio", "", [](const fs::path& file) { return test::errorText(readAudio(file)); });
   CHECK(checked >= 10);
 }
 

@@ -1,11 +1,9 @@
 #include "tests/core/features/TestAudioFiles.h"
 
-#include <atomic>
 #include <fstream>
 #include <sndfile.h>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace twh::test {
 
@@ -23,18 +21,6 @@ SNDFILE* openForWriting(const std::filesystem::path& file, int sampleRate, int c
 }
 
 } // namespace
-
-TempDir::TempDir() {
-  static std::atomic<int> counter{0};
-  path_ = std::filesystem::temp_directory_path() /
-          ("twh-features-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-  std::filesystem::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
-}
 
 void writeWavFloat(const std::filesystem::path& file, int sampleRate, int channels, int subformat,
                    std::span<const float> interleaved) {

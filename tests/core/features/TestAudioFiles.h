@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/features/FeatureTrack.h"
+#include "tests/support/TempDir.h"
 
 #include <filesystem>
 #include <span>
@@ -8,21 +9,6 @@
 #include <vector>
 
 namespace twh::test {
-
-/// A fresh directory under the system temp dir, removed with everything in it on
-/// destruction.
-class TempDir {
-public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-  std::filesystem::path path_;
-};
 
 /// Writes interleaved float samples (channels per frame) with libsndfile as a WAV of the
 /// given subformat (SF_FORMAT_PCM_16, SF_FORMAT_PCM_24, SF_FORMAT_FLOAT, ...). Integer

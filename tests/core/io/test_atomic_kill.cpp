@@ -2,6 +2,8 @@
 // stray temporary file (`<name>.tmp-*`) may remain, since a killed process cleans nothing.
 #include "core/annotations/AnnotationJson.h"
 #include "core/io/AtomicFile.h"
+#include "tests/support/TempDir.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <csignal>
@@ -16,29 +18,6 @@ using namespace twh;
 namespace fs = std::filesystem;
 
 namespace {
-
-class Scratch {
-public:
-  Scratch() {
-    std::random_device entropy;
-    path_ = fs::temp_directory_path() /
-            ("twh-kill-" + std::to_string(::getpid()) + "-" + std::to_string(entropy()));
-    fs::create_directories(path_);
-  }
-  ~Scratch() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
-private:
-  fs::path path_;
-};
-
-std::string readAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // Names in `dir` other than `kept`; each must be a temporary file of `kept`.
 std::vector<std::string> strayFiles(const fs::path& dir, const std::string& kept) {
@@ -59,7 +38,7 @@ void killAndReap(pid_t child) {
 } // namespace
 
 TEST_CASE("kill -9 after 8 MB of an AtomicFile save leaves the old file and one temp file") {
-  Scratch dir;
+  test::TempDir dir;
   const fs::path file = dir.path() / "export.csv";
   std::ofstream(file, std::ios::binary) << "old content\n";
   int ready[2];
@@ -87,7 +66,7 @@ TEST_CASE("kill -9 after 8 MB of an AtomicFile save leaves the old file and one 
   ::close(ready[0]);
   killAndReap(child);
 
-  CHECK(readAll(file) == "old content\n");
+  CHECK(test::readText(file) == "old content\n");
   const auto stray = strayFiles(dir.path(), "export.csv");
   REQUIRE(stray.size() == 1);
   CHECK_THAT(stray[0], Catch::StartsWith("export.csv.tmp-"));
@@ -95,7 +74,7 @@ TEST_CASE("kill -9 after 8 MB of an AtomicFile save leaves the old file and one 
 }
 
 TEST_CASE("kill -9 during a sidecar save leaves the last complete sidecar, never a torn one") {
-  Scratch dir;
+  test::TempDir dir;
   const fs::path file = dir.path() / "take.annotations.json";
   AnnotationDocument before;
   REQUIRE(before.addTier(Tier{"t", "", std::nullopt, {{0, 10, "a", ""}}}));

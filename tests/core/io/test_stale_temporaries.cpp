@@ -1,6 +1,7 @@
 // Temporaries left by a save killed with SIGKILL are removed later by removeStaleTemporaries,
 // and nothing else is: not a live writer's file, not a fresh one, not other names.
 #include "core/io/AtomicFile.h"
+#include "tests/support/TempDir.h"
 
 #include <catch2/catch.hpp>
 #include <csignal>
@@ -14,19 +15,6 @@ using namespace twh;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct ScratchDir {
-  ScratchDir()
-      : path(fs::temp_directory_path() / ("twh-stale-" + std::to_string(::getpid()) + "-" +
-                                          std::to_string(std::random_device{}()))) {
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  fs::path path;
-};
 
 void makeOld(const fs::path& file) {
   fs::last_write_time(file, fs::file_time_type::clock::now() - std::chrono::minutes(2));
@@ -64,41 +52,41 @@ pid_t startSave(const fs::path& target) {
 } // namespace
 
 TEST_CASE("a killed save's temporary goes once its writer is dead and it is a minute old") {
-  ScratchDir dir;
-  const fs::path sidecar = touch(dir.path / "take.annotations.json");
+  test::TempDir dir;
+  const fs::path sidecar = touch(dir.path() / "take.annotations.json");
   const pid_t child = startSave(sidecar);
   fs::path temporary;
-  for (const auto& entry : fs::directory_iterator(dir.path))
+  for (const auto& entry : fs::directory_iterator(dir.path()))
     if (entry.path() != sidecar) temporary = entry.path();
   REQUIRE(temporary.filename().string().starts_with("take.annotations.json.tmp-" +
                                                     std::to_string(child) + "-"));
   makeOld(temporary);
-  CHECK(removeStaleTemporaries(dir.path).empty()); // its writer still runs
+  CHECK(removeStaleTemporaries(dir.path()).empty()); // its writer still runs
 
   REQUIRE(::kill(child, SIGKILL) == 0);
   REQUIRE(::waitpid(child, nullptr, 0) == child);
   const std::string dead = std::to_string(child);
-  const fs::path fresh = touch(dir.path / ("fresh.csv.tmp-" + dead + "-42"));
+  const fs::path fresh = touch(dir.path() / ("fresh.csv.tmp-" + dead + "-42"));
   std::vector<fs::path> others = {
-      touch(dir.path / "notes.tmp-backup"),
-      touch(dir.path / ("no-random.tmp-" + dead + "-")),
-      touch(dir.path / ("letters.tmp-" + dead + "-12ab")),
-      touch(dir.path / ".tmp-1-2"),
-      touch(dir.path / ("mine.tmp-" + std::to_string(::getpid()) + "-7")),
+      touch(dir.path() / "notes.tmp-backup"),
+      touch(dir.path() / ("no-random.tmp-" + dead + "-")),
+      touch(dir.path() / ("letters.tmp-" + dead + "-12ab")),
+      touch(dir.path() / ".tmp-1-2"),
+      touch(dir.path() / ("mine.tmp-" + std::to_string(::getpid()) + "-7")),
       sidecar};
-  fs::create_directory(dir.path / ("folder.tmp-" + dead + "-5"));
-  others.push_back(dir.path / ("folder.tmp-" + dead + "-5"));
-  fs::create_symlink(sidecar, dir.path / ("link.tmp-" + dead + "-9"));
-  others.push_back(dir.path / ("link.tmp-" + dead + "-9"));
+  fs::create_directory(dir.path() / ("folder.tmp-" + dead + "-5"));
+  others.push_back(dir.path() / ("folder.tmp-" + dead + "-5"));
+  fs::create_symlink(sidecar, dir.path() / ("link.tmp-" + dead + "-9"));
+  others.push_back(dir.path() / ("link.tmp-" + dead + "-9"));
   for (const fs::path& p : others)
     makeOld(p);
 
-  CHECK(removeStaleTemporaries(dir.path) == std::vector<fs::path>{temporary});
+  CHECK(removeStaleTemporaries(dir.path()) == std::vector<fs::path>{temporary});
   CHECK_FALSE(fs::exists(temporary));
   CHECK(fs::exists(fresh));
   for (const fs::path& p : others) {
     INFO(p.filename().string());
     CHECK(fs::exists(fs::symlink_status(p)));
   }
-  CHECK(removeStaleTemporaries(dir.path / "missing").empty());
+  CHECK(removeStaleTemporaries(dir.path() / "missing").empty());
 }

@@ -1,6 +1,7 @@
 #include "core/models/CheckpointFile.h"
 #include "core/models/Trainer.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -57,11 +58,6 @@ nlohmann::json summaryOf(const FingerSynthesizer& trained) {
   return nlohmann::json::parse(trained.trainingJson);
 }
 
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 void writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
@@ -109,7 +105,7 @@ TEST_CASE("a damaged checkpoint is refused with the reason") {
   const fs::path file = demoSet().dir / "damaged.ckpt";
   REQUIRE(
       trainFingerModel(demoSet().takes, optionsFor(Architecture::Lstm, "damaged.ckpt", 1)).ok());
-  const std::string bytes = readBytes(file);
+  const std::string bytes = test::readText(file);
   REQUIRE(readCheckpointFile(file).ok());
   TrainOptions resume = optionsFor(Architecture::Lstm, "damaged.ckpt", 2);
   resume.resume = true;

@@ -1,14 +1,15 @@
 #include "core/models/ModelFile.h"
-#include "tests/core/models/MalformedModels.h"
+#include "tests/support/MalformedCorpus.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
 
 using namespace twh;
 
 TEST_CASE("every file of the malformed model corpus is refused with its expected message") {
-  const int checked = test::forEachMalformedModel(
-      [](const std::filesystem::path& file, const std::string& expected) {
-        auto loaded = loadModelFile(file);
-        REQUIRE_FALSE(loaded.ok());
-        CHECK(loaded.error().text() == expected);
+  const int checked =
+      test::checkMalformedCorpus("model", ".twhm", [](const std::filesystem::path& file) {
+        return test::errorText(loadModelFile(file));
       });
   CHECK(checked >= 18);
 }

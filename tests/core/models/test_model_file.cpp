@@ -1,5 +1,6 @@
 #include "core/models/ModelFile.h"
 #include "tests/core/models/TwhLayout.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -38,11 +39,6 @@ std::vector<float> inputs(std::size_t frames) {
   return out;
 }
 
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 void writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
@@ -72,7 +68,7 @@ TEST_CASE("bad model files are refused with a clear message") {
   FingerSynthesizer original = smallSynthesizer(Architecture::Lstm);
   const fs::path path = tempFile("good.twhm");
   REQUIRE(saveModelFile(path, original).ok());
-  const std::string good = readBytes(path);
+  const std::string good = test::readText(path);
   const fs::path bad = tempFile("bad.twhm");
   auto refusal = [&](const std::string& bytes) {
     writeBytes(bad, bytes);

@@ -1,6 +1,7 @@
 #include "core/models/ModelFileFormat.h"
 #include "tests/core/models/TwhLayout.h"
-#include "tests/core/models/MalformedModels.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <fstream>
@@ -11,11 +12,6 @@ using namespace twh::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 ModelFileContents twoTensors() {
   ModelFileContents c;
@@ -41,7 +37,7 @@ TEST_CASE("the demo models decode without libtorch and encode back to the same b
     INFO(name);
     const fs::path path =
         fs::path(TWH_RESOURCE_DIR) / "models" / (std::string(name) + "-small.twhm");
-    const std::string bytes = readBytes(path);
+    const std::string bytes = readText(path);
     auto contents = decodeModelFile(bytes, path.string());
     REQUIRE(contents.ok());
     CHECK(architectureName(contents->spec.architecture) == std::string(name));
@@ -75,11 +71,7 @@ TEST_CASE("encoded contents decode to the same contents; damage is refused") {
 }
 
 TEST_CASE("the decoder refuses every file of the malformed model corpus with its message") {
-  const int checked = test::forEachMalformedModel(
-      [](const std::filesystem::path& file, const std::string& expected) {
-        auto contents = readModelFile(file);
-        REQUIRE_FALSE(contents.ok());
-        CHECK(contents.error().text() == expected);
-      });
+  const int checked = test::checkMalformedCorpus(
+      "model", ".twhm", [](const fs::path& file) { return test::errorText(readModelFile(file)); });
   CHECK(checked >= 18);
 }

@@ -1,13 +1,13 @@
-#include <catch2/catch.hpp>
+#include "core/motion/BvhReader.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TextFiles.h"
 
+#include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "core/motion/BvhReader.h"
 
 using namespace twh;
 namespace fs = std::filesystem;
@@ -16,15 +16,8 @@ namespace {
 
 const std::string kData = TWH_TEST_DATA;
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string twhFile(std::size_t frames, std::size_t rows) {
-  std::string text = readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh");
+  std::string text = test::readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh");
   text += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: 0.0111111\n";
   for (std::size_t r = 0; r < rows; ++r) {
     for (int c = 0; c < 498; ++c) {
@@ -127,20 +120,8 @@ TEST_CASE("a brace on the joint's own line, one-line End Sites and blank rows ar
 }
 
 TEST_CASE("every file of the malformed corpus is refused with its expected message") {
-  const fs::path dir = fs::path(kData) / "malformed" / "bvh";
-  int checked = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".bvh") continue;
-    const fs::path expectedPath = fs::path(entry.path()).replace_extension(".expected");
-    INFO(entry.path().filename().string());
-    REQUIRE(fs::exists(expectedPath));
-    std::string expected = readText(expectedPath);
-    while (!expected.empty() && expected.back() == '\n') expected.pop_back();
-    auto file = readBvh(entry.path());
-    REQUIRE_FALSE(file.ok());
-    CHECK(file.error().text() == entry.path().string() + expected);
-    ++checked;
-  }
+  const int checked = test::checkMalformedCorpus(
+      "bvh", ".bvh", [](const fs::path& file) { return test::errorText(readBvh(file)); });
   CHECK(checked >= 30);
 }
 
@@ -154,7 +135,8 @@ TEST_CASE("a missing file and a folder are refused by name") {
 }
 
 TEST_CASE("the hierarchy alone parses for the demo generator") {
-  auto skeleton = parseBvhHierarchy(readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh"), "twh");
+  auto skeleton = parseBvhHierarchy(
+      test::readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh"), "twh");
   REQUIRE(skeleton.ok());
   CHECK(skeleton->jointCount() == 83);
 }

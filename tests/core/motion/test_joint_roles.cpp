@@ -1,6 +1,8 @@
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
 #include "core/motion/JointRoles.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TextFiles.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -21,13 +23,6 @@ Motion readFamily(const std::string& stem) {
   return std::move(file->motion);
 }
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// "name role side finger segment", as in the .roles files beside the families' BVHs.
 std::string describe(const Skeleton& skeleton, const SkeletonRoles& roles, std::size_t j) {
   const JointRoleInfo& info = roles.joints[j];
@@ -46,7 +41,7 @@ TEST_CASE("every naming family gets the roles an expert gives it, joint by joint
     INFO(stem);
     const Motion motion = readFamily(stem);
     const SkeletonRoles roles = inferJointRoles(motion.skeleton);
-    std::istringstream truth(readText(kFamilies / (std::string(stem) + ".roles")));
+    std::istringstream truth(test::readText(kFamilies / (std::string(stem) + ".roles")));
     std::string line;
     std::size_t j = 0;
     for (; std::getline(truth, line); ++j) {
@@ -67,7 +62,7 @@ TEST_CASE("the chain alone gives a renamed, reordered skeleton the roles its nam
   const Motion renamed = readFamily("renamed");
   const SkeletonRoles a = inferJointRoles(named.skeleton);
   const SkeletonRoles b = inferJointRoles(renamed.skeleton);
-  std::istringstream map(readText(kFamilies / "renamed.map"));
+  std::istringstream map(test::readText(kFamilies / "renamed.map"));
   std::string from, to;
   int mapped = 0;
   while (map >> from >> to) {
@@ -236,19 +231,9 @@ TEST_CASE("a roles file beside the take is read, and --roles wins over it") {
 
 TEST_CASE("every malformed roles file is refused with its line and what was expected") {
   const Motion motion = readFamily("mixamo");
-  const fs::path dir = fs::path(TWH_TEST_DATA) / "malformed" / "roles";
-  int checked = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".json") continue;
-    INFO(entry.path().filename().string());
-    std::string expected = readText(fs::path(entry.path()).replace_extension(".expected"));
-    while (!expected.empty() && expected.back() == '\n')
-      expected.pop_back();
-    auto roles = loadJointRoles(motion.skeleton, "", entry.path().string());
-    CHECK((roles ? std::string("(accepted)") : roles.error().text()) ==
-          entry.path().string() + expected);
-    ++checked;
-  }
+  const int checked = test::checkMalformedCorpus("roles", ".json", [&](const fs::path& file) {
+    return test::errorText(loadJointRoles(motion.skeleton, "", file.string()));
+  });
   CHECK(checked >= 16);
 }
 

@@ -3,6 +3,8 @@
 #include "core/motion/FingerDetection.h"
 #include "core/motion/ForwardKinematics.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/support/TempDir.h"
+#include "tests/support/TextFiles.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -14,28 +16,9 @@
 #include <unistd.h>
 
 using namespace twh;
+using twh::test::TempDir;
 
 namespace {
-
-/// A fresh folder under the system's temporary directory, removed afterwards.
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() /
-             ("twh-test-demo-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-};
-
-std::string fileBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 /// Frame index of a joint's rotation channel about `axis` (0 X, 1 Y, 2 Z).
 std::size_t rotationSlot(const Skeleton& skeleton, const std::string& joint, int axis) {
@@ -117,19 +100,19 @@ TEST_CASE("the same seed writes the same bytes, another seed other bytes") {
   DemoTakeOptions options;
   options.seconds = 25;
   options.seed = 7;
-  const auto first = writeDemoTake(a.path, options);
-  const auto second = writeDemoTake(b.path, options);
+  const auto first = writeDemoTake(a.path(), options);
+  const auto second = writeDemoTake(b.path(), options);
   options.seed = 8;
-  const auto other = writeDemoTake(c.path, options);
+  const auto other = writeDemoTake(c.path(), options);
   REQUIRE(first.ok());
   REQUIRE(second.ok());
   REQUIRE(other.ok());
-  CHECK(fileBytes(first->bvh) == fileBytes(second->bvh));
-  CHECK(fileBytes(first->wav) == fileBytes(second->wav));
-  CHECK(fileBytes(first->bvh) != fileBytes(other->bvh));
-  CHECK(fileBytes(first->wav) != fileBytes(other->wav));
+  CHECK(test::readText(first->bvh) == test::readText(second->bvh));
+  CHECK(test::readText(first->wav) == test::readText(second->wav));
+  CHECK(test::readText(first->bvh) != test::readText(other->bvh));
+  CHECK(test::readText(first->wav) != test::readText(other->wav));
   // Nothing but the two files: the temporary files were renamed.
-  CHECK(std::distance(std::filesystem::directory_iterator(a.path),
+  CHECK(std::distance(std::filesystem::directory_iterator(a.path()),
                       std::filesystem::directory_iterator()) == 2);
 
   options.seed = 7;
@@ -156,7 +139,7 @@ TEST_CASE("a written demo take has the TWH shape") {
     DemoTakeOptions options;
     options.seconds = 12;
     options.sampleRate = rate;
-    const auto paths = writeDemoTake(dir.path, options);
+    const auto paths = writeDemoTake(dir.path(), options);
     REQUIRE(paths.ok());
     auto bvh = readBvh(paths->bvh);
     REQUIRE(bvh.ok());
@@ -169,7 +152,7 @@ TEST_CASE("a written demo take has the TWH shape") {
     CHECK(std::all_of(motion.values.begin(), motion.values.end(),
                       [](double v) { return std::isfinite(v); }));
     // Six decimals, like the real files: the first value of the first row.
-    const std::string text = fileBytes(paths->bvh);
+    const std::string text = test::readText(paths->bvh);
     const std::size_t row = text.find('\n', text.find("Frame Time:")) + 1;
     const std::string value = text.substr(row, text.find(' ', row) - row);
     CHECK(value.size() - value.find('.') - 1 == 6);
@@ -240,7 +223,7 @@ TEST_CASE("finger curl follows the documented rule from arm motion and voice ene
   DemoTakeOptions options;
   options.seconds = 60;
   options.seed = 3;
-  const auto paths = writeDemoTake(dir.path, options);
+  const auto paths = writeDemoTake(dir.path(), options);
   REQUIRE(paths.ok());
   auto bvh = readBvh(paths->bvh);
   auto voice = readAudio(paths->wav);

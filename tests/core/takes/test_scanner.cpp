@@ -1,4 +1,6 @@
 #include "core/takes/TakeScanner.h"
+#include "tests/support/Skip.h"
+#include "tests/support/TempDir.h"
 
 #include <algorithm>
 #include <atomic>
@@ -19,32 +21,27 @@ namespace {
 // A folder tree of empty files under the system temp folder, removed afterwards.
 class TempTree {
 public:
-  TempTree() {
-    static std::atomic<int> counter{0};
-    root_ = fs::temp_directory_path() / ("twh-scan-" + std::to_string(std::random_device{}()) +
-                                         "-" + std::to_string(++counter));
-    fs::create_directories(root_);
-  }
+  TempTree() = default;
   ~TempTree() {
+    // Tests take permissions away; the root's owner gets them back so that it can be removed.
     std::error_code ec;
-    fs::permissions(root_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(root_, ec);
+    fs::permissions(root(), fs::perms::owner_all, fs::perm_options::add, ec);
   }
   TempTree(const TempTree&) = delete;
   TempTree& operator=(const TempTree&) = delete;
 
-  const fs::path& root() const { return root_; }
-  fs::path operator/(const std::string& relative) const { return root_ / relative; }
+  const fs::path& root() const { return dir_.path(); }
+  fs::path operator/(const std::string& relative) const { return dir_ / relative; }
 
   fs::path touch(const std::string& relative, const std::string& content = "") const {
-    const fs::path path = root_ / relative;
+    const fs::path path = dir_ / relative;
     fs::create_directories(path.parent_path());
     std::ofstream(path, std::ios::binary) << content;
     return path;
   }
 
 private:
-  fs::path root_;
+  twh::test::TempDir dir_{"scan"};
 };
 
 TakeScan scan(const TempTree& tree, const twh::TakeScanLimits& limits = {}) {
@@ -383,8 +380,9 @@ TEST_CASE("An unreadable sub-folder is skipped with a warning") {
     REQUIRE(result.warnings.size() == 1);
     CHECK(result.warnings[0].find("cannot list folder") != std::string::npos);
   } else {
-    WARN("permissions are not enforced for this user (root): only the scan completing is checked");
+    // Only the scan completing can be checked here.
     CHECK(takeNames(result) == std::vector<std::string>{"take1", "take2"});
+    TWH_SKIP("permissions are not enforced for this user (root)");
   }
 }
 

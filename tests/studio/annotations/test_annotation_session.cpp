@@ -1,6 +1,7 @@
 #include "app/studio/annotations/AnnotationSession.h"
 #include "core/annotations/AnnotationJson.h"
 #include "core/annotations/TierTemplates.h"
+#include "tests/support/TempDir.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -16,6 +17,7 @@
 using twh::AnnotationDocument;
 using twh::Interval;
 using twh::studio::AnnotationSession;
+using twh::test::TempDir;
 
 namespace {
 
@@ -26,20 +28,6 @@ QCoreApplication& coreApp() {
   static auto* app = new QCoreApplication(argc, argv);
   return *app;
 }
-
-struct TempDir {
-  std::filesystem::path path;
-  explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() /
-             ("twh-test-annotations-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-};
 
 /// A session with a "gesture phase" tier holding [1000, 2000) "stroke".
 void addGestureTier(AnnotationSession& session) {
@@ -154,7 +142,7 @@ TEST_CASE("the sidecar is written on save and read back; a corrupt one is kept a
           "[annotations]") {
   coreApp();
   TempDir dir("sidecar");
-  const auto sidecar = dir.path / "take1.annotations.json";
+  const auto sidecar = dir.path() / "take1.annotations.json";
   AnnotationDocument written;
   {
     AnnotationSession session;
@@ -174,7 +162,7 @@ TEST_CASE("the sidecar is written on save and read back; a corrupt one is kept a
   CHECK(message.contains("corrupt-"));
   CHECK(session.document().tiers().empty());
   int aside = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path))
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
     if (entry.path().filename().string().starts_with("take1.annotations.json.corrupt-")) {
       ++aside;
       std::ifstream in(entry.path());
@@ -193,11 +181,11 @@ TEST_CASE("export and import go through the core formats", "[annotations]") {
   addGestureTier(session);
   REQUIRE(session.addInterval(0, {2500, 2750, "hold", {}}));
   const AnnotationDocument original = session.document();
-  REQUIRE(session.exportTo(dir.path / "a.eaf", std::nullopt).ok());
-  REQUIRE(session.exportTo(dir.path / "a.TextGrid", std::nullopt).ok());
-  REQUIRE(session.exportTo(dir.path / "a.csv", std::nullopt).ok());
-  CHECK_FALSE(session.exportTo(dir.path / "a.docx", std::nullopt).ok());
-  std::ifstream csv(dir.path / "a.csv");
+  REQUIRE(session.exportTo(dir.path() / "a.eaf", std::nullopt).ok());
+  REQUIRE(session.exportTo(dir.path() / "a.TextGrid", std::nullopt).ok());
+  REQUIRE(session.exportTo(dir.path() / "a.csv", std::nullopt).ok());
+  CHECK_FALSE(session.exportTo(dir.path() / "a.docx", std::nullopt).ok());
+  std::ifstream csv(dir.path() / "a.csv");
   std::stringstream csvText;
   csvText << csv.rdbuf();
   CHECK(csvText.str() == "tier,start_s,end_s,label,note\n"
@@ -205,16 +193,16 @@ TEST_CASE("export and import go through the core formats", "[annotations]") {
                          "gesture phase,2.500,2.750,hold,\n");
 
   AnnotationSession other;
-  auto report = other.importFrom(dir.path / "a.eaf");
+  auto report = other.importFrom(dir.path() / "a.eaf");
   REQUIRE(report.ok());
   CHECK(other.document() == original);
-  auto textGrid = other.importFrom(dir.path / "a.TextGrid");
+  auto textGrid = other.importFrom(dir.path() / "a.TextGrid");
   REQUIRE(textGrid.ok());
   REQUIRE(other.document().tiers().size() == 1);
   CHECK(other.document().tier(0).intervals == original.tier(0).intervals);
   other.undoStack().undo();
   CHECK(other.document() == original);
-  CHECK_FALSE(other.importFrom(dir.path / "a.csv").ok());
+  CHECK_FALSE(other.importFrom(dir.path() / "a.csv").ok());
 }
 
 TEST_CASE("a child killed with SIGKILL while editing leaves a valid sidecar with the "
@@ -222,7 +210,7 @@ TEST_CASE("a child killed with SIGKILL while editing leaves a valid sidecar with
           "[annotations][autosave]") {
   coreApp();
   TempDir dir("kill");
-  const auto sidecar = dir.path / "take1.annotations.json";
+  const auto sidecar = dir.path() / "take1.annotations.json";
   QProcess child;
   child.setProcessChannelMode(QProcess::SeparateChannels);
   child.start(QStringLiteral(TWH_AUTOSAVE_CHILD), {QString::fromStdString(sidecar.string())});
@@ -274,7 +262,7 @@ TEST_CASE("a child killed with SIGKILL while editing leaves a valid sidecar with
     CHECK(document->tier(0).intervals[i] ==
           Interval{std::int64_t(i) * 200, std::int64_t(i) * 200 + 100, "stroke", {}});
   std::size_t leftovers = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path))
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
     if (entry.path() != sidecar) ++leftovers;
   CHECK(leftovers <= 1); // at most the temporary file of the write the kill interrupted
 }

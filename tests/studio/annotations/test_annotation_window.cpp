@@ -29,7 +29,7 @@ struct Fixture {
   MainWindow window;
 
   explicit Fixture(const std::string& name)
-      : dir(name), paths(writeTake(dir.path)), window(environmentIn(dir)) {
+      : dir(name), paths(writeTake(dir.path())), window(environmentIn(dir)) {
     window.setQuietErrors(true);
     window.show();
     window.openPaths({QString::fromStdString(paths.bvh.string())});

@@ -37,7 +37,7 @@ struct ExportFixture {
   ExportFixture() {
     twh::DemoTakeOptions options;
     options.seconds = 3.0;
-    const auto paths = twh::writeDemoTake(dir.path, options);
+    const auto paths = twh::writeDemoTake(dir.path(), options);
     REQUIRE(paths.ok());
     window.setQuietErrors(true);
     window.resize(1400, 900);
@@ -100,7 +100,7 @@ TEST_CASE("File > Export Clip exports the selected range as an MP4", "[window][e
   CHECK(defaults.out.extension() == ".mp4");
   CHECK_FALSE(defaults.burnInAnnotations); // the take has no tiers
 
-  const auto out = fixture.dir.path / "clip.mp4";
+  const auto out = fixture.dir.path() / "clip.mp4";
   fixture.fill(dialog, 0.0, 1.0, 0, out);
   dialog.accept();
   CHECK(window.findChild<QProgressDialog*>() != nullptr);
@@ -127,7 +127,7 @@ TEST_CASE("a cancelled clip export leaves no file and a failed one says why", "[
   test::studioApp();
   ExportFixture fixture;
   MainWindow& window = fixture.window;
-  const auto out = fixture.dir.path / "long.mp4";
+  const auto out = fixture.dir.path() / "long.mp4";
   ClipExportDialog& dialog = fixture.openDialog();
   fixture.fill(dialog, 0.0, 3.0, 1, out);
   dialog.accept();
@@ -143,12 +143,12 @@ TEST_CASE("a cancelled clip export leaves no file and a failed one says why", "[
   CHECK(fixture.ended.error.isEmpty());
   CHECK(fixture.progressReports < 90);
   // Neither the clip nor a temporary beside it.
-  for (const auto& entry : std::filesystem::directory_iterator(fixture.dir.path))
+  for (const auto& entry : std::filesystem::directory_iterator(fixture.dir.path()))
     CHECK(entry.path().filename().string().find("long") == std::string::npos);
 
   fixture.ended = {};
   ClipExportDialog& again = fixture.openDialog();
-  fixture.fill(again, 0.0, 1.0, 0, fixture.dir.path / "no-such-folder" / "clip.mp4");
+  fixture.fill(again, 0.0, 1.0, 0, fixture.dir.path() / "no-such-folder" / "clip.mp4");
   again.accept();
   REQUIRE(fixture.waitForEnd());
   CHECK_FALSE(fixture.ended.error.isEmpty());

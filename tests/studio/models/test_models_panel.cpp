@@ -55,7 +55,7 @@ TEST_CASE("the Models dock lists the three demo models", "[models]") {
   CHECK(models.model(1).parameters == 323976);
 
   // A damaged file is refused with a message and not added.
-  const auto broken = dir.path / "broken.twhm";
+  const auto broken = dir.path() / "broken.twhm";
   std::ofstream(broken) << "TWHMODEL not really";
   const auto added = models.addModelFile(broken);
   REQUIRE_FALSE(added);
@@ -120,12 +120,12 @@ TEST_CASE("the demo TCN synthesizes a range, and the second run comes from the c
   CHECK(models.result(1) == result);
   CHECK(models.cachedResults() == 1);
 
-  const auto saved = dir.path / "tcn.bvh";
+  const auto saved = dir.path() / "tcn.bvh";
   REQUIRE(models.saveResult(1, saved));
   const auto reread = twh::readBvh(saved);
   REQUIRE(reread);
   CHECK(reread->motion.frameCount == 360);
-  CHECK_FALSE(models.saveResult(0, dir.path / "lstm.bvh"));
+  CHECK_FALSE(models.saveResult(0, dir.path() / "lstm.bvh"));
 }
 
 TEST_CASE("compare mode shows four labelled panes and the error table has numbers", "[models]") {

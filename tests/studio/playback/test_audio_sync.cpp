@@ -4,9 +4,10 @@
 // seconds it reports heard are sampled against a steady wall clock. Sync holds when their
 // offset (the device latency) stays within one motion frame over ten minutes:
 // `test_audio_sync "[soak]"` measures that (not run by CI); the CI case plays ~25 s.
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/playback/AudioClock.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
+#include "tests/support/Skip.h"
 
 #include <QAudioDevice>
 #include <QAudioSource>
@@ -48,7 +49,7 @@ constexpr char kMonitorDescription[] = "TWH-sync-test-monitor";
 class PrivatePulseAudio {
 public:
   PrivatePulseAudio() : dir_("audio-sync-pulse") {
-    const std::string root = dir_.path.string();
+    const std::string root = dir_.path().string();
     socket_ = root + "/native";
     log_ = root + "/pulseaudio.log";
     const std::string sink =
@@ -394,10 +395,7 @@ std::shared_ptr<const twh::Audio> speech(double seconds) {
 
 TEST_CASE("the audio clock keeps time with a real device at every rate", "[audio]") {
   PrivatePulseAudio* server = privateServer();
-  if (!server) {
-    SUCCEED("skipped: no PulseAudio server");
-    return;
-  }
+  if (!server) TWH_SKIP("no PulseAudio server");
   test::studioApp();
   const QAudioDevice sink = testSink();
   REQUIRE_FALSE(sink.isNull());

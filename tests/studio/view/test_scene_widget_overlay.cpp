@@ -28,7 +28,7 @@ struct OpenDemo {
   explicit OpenDemo(const std::string& name) : dir(name), window(environmentIn(dir)) {
     twh::DemoTakeOptions options;
     options.seconds = 4.0;
-    const auto paths = twh::writeDemoTake(dir.path, options);
+    const auto paths = twh::writeDemoTake(dir.path(), options);
     REQUIRE(paths.ok());
     window.resize(1400, 900);
     window.show();
@@ -141,17 +141,18 @@ TEST_CASE("a dyadic take shows both participants facing each other", "[window][v
     twh::DemoTakeOptions options;
     options.seconds = 3.0;
     options.takeNumber = n;
-    const auto paths = twh::writeDemoTake(dir.path, options);
+    const auto paths = twh::writeDemoTake(dir.path(), options);
     REQUIRE(paths.ok());
     if (n == 2) {
-      std::filesystem::rename(paths->bvh, dir.path / "take1_hasFingers_shallow102_scale_local.bvh");
-      std::filesystem::rename(paths->wav, dir.path / "take1_shallow102.wav");
+      std::filesystem::rename(paths->bvh,
+                              dir.path() / "take1_hasFingers_shallow102_scale_local.bvh");
+      std::filesystem::rename(paths->wav, dir.path() / "take1_shallow102.wav");
     }
   }
   MainWindow window(environmentIn(dir));
   window.resize(1400, 900);
   window.show();
-  window.openFolder(QString::fromStdString(dir.path.string()));
+  window.openFolder(QString::fromStdString(dir.path().string()));
   REQUIRE(processUntil([&] {
     return window.take() && !window.jobs().isRunning() && !window.folderJobs().isRunning();
   }));

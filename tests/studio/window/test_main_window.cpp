@@ -65,7 +65,7 @@ TEST_CASE("the demo take opens with its frames, duration and tracks", "[window]"
   CHECK(window.viewport().glError().isEmpty());
 
   // The cache holds the take now: a second window opens it without generating.
-  CHECK(std::filesystem::exists(dir.path / "cache" / "demo" /
+  CHECK(std::filesystem::exists(dir.path() / "cache" / "demo" /
                                 "take1_hasFingers_deep101_scale_local.bvh"));
 }
 
@@ -144,7 +144,7 @@ TEST_CASE("Ctrl+wheel zooms the timeline about the cursor", "[window]") {
 TEST_CASE("a malformed BVH gives an error and leaves the window working", "[window]") {
   test::studioApp();
   TempDir dir("malformed");
-  const auto bad = dir.path / "broken.bvh";
+  const auto bad = dir.path() / "broken.bvh";
   std::ofstream(bad) << "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0\n";
   MainWindow window(environmentIn(dir));
   window.setQuietErrors(true);
@@ -153,7 +153,7 @@ TEST_CASE("a malformed BVH gives an error and leaves the window working", "[wind
   REQUIRE(processUntil([&] { return !window.jobs().isRunning(); }));
   CHECK_FALSE(window.take());
   CHECK(window.lastError().contains("broken.bvh"));
-  window.openPaths({QString::fromStdString((dir.path / "missing.bvh").string())});
+  window.openPaths({QString::fromStdString((dir.path() / "missing.bvh").string())});
   CHECK(window.lastError().contains("no such file"));
 }
 
@@ -161,7 +161,7 @@ TEST_CASE("a take of another naming family shows its fingers and roles, which a 
           "[window]") {
   test::studioApp();
   TempDir dir("roles");
-  const auto bvh = dir.path / "clip.bvh";
+  const auto bvh = dir.path() / "clip.bvh";
   std::filesystem::copy_file(
       std::filesystem::path(TWH_TEST_DATA) / "bvh" / "families" / "biovision.bvh", bvh);
   MainWindow window(environmentIn(dir));
@@ -175,7 +175,7 @@ TEST_CASE("a take of another naming family shows its fingers and roles, which a 
   CHECK(window.inspector().jointRole("LeftFinger01").toStdString() == "finger: thumb 2, left");
   CHECK(window.take()->floor == Approx(0.0).margin(0.5));
 
-  const auto roles = dir.path / "clip.roles.json";
+  const auto roles = dir.path() / "clip.roles.json";
   std::ofstream(roles) << R"({"joints": [{"name": "Chest2", "role": "neck"}]})";
   window.openRolesFile(QString::fromStdString(roles.string()));
   REQUIRE(processUntil([&] { return !window.jobs().isRunning(); }));
@@ -193,7 +193,7 @@ TEST_CASE("a cancelled load leaves the window as it was", "[window]") {
   TempDir dir("cancel");
   twh::DemoTakeOptions options;
   options.seconds = 30.0;
-  const auto paths = twh::writeDemoTake(dir.path, options);
+  const auto paths = twh::writeDemoTake(dir.path(), options);
   REQUIRE(paths.ok());
   MainWindow window(environmentIn(dir));
   window.show();
@@ -213,12 +213,12 @@ TEST_CASE("a folder lists its takes and unpaired files and opens its first take"
     options.seconds = 3.0;
     options.takeNumber = n;
     options.fingers = n == 1;
-    REQUIRE(twh::writeDemoTake(dir.path, options).ok());
+    REQUIRE(twh::writeDemoTake(dir.path(), options).ok());
   }
-  std::ofstream(dir.path / "lonely_voice.wav") << "not paired";
+  std::ofstream(dir.path() / "lonely_voice.wav") << "not paired";
   MainWindow window(environmentIn(dir));
   window.show();
-  window.openFolder(QString::fromStdString(dir.path.string()));
+  window.openFolder(QString::fromStdString(dir.path().string()));
   REQUIRE(processUntil([&] { return window.take() && !window.folderJobs().isRunning(); }));
   CHECK(window.browser().takeRowCount() == 2);
   CHECK(window.browser().unpairedCount() == 1);
