@@ -11,6 +11,11 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
+# Warnings fail the build of the project's own targets (CI builds with it ON: scripts/test).
+option(TWH_WERROR "Treat compiler warnings as errors" OFF)
+if(TWH_WERROR)
+  add_compile_options(-Werror)
+endif()
 # lld links in a fraction of the time of ld.bfd (docs/reference/build-stack.md).
 add_link_options(-fuse-ld=lld)
 

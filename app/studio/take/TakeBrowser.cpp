@@ -132,7 +132,7 @@ int TakeBrowser::takeRowCount() const {
 
 TakeFiles participantFiles(const Take& take, std::size_t index) {
   const TakeParticipant& participant = take.participants.at(index);
-  TakeFiles files{take.name, participant.bvh, participant.wav, participant.tsv, std::nullopt};
+  TakeFiles files{take.name, participant.bvh, participant.wav, participant.tsv, {}, {}};
   if (take.participants.size() > 1) files.name += " (" + participant.role + ")";
   if (take.participants.size() == 2) files.partnerBvh = take.participants.at(1 - index).bvh;
   return files;

@@ -43,7 +43,7 @@ TakeFiles pairedFiles(const fs::path& bvh) {
           return files;
         }
   }
-  return TakeFiles{bvh.stem().string(), bvh, std::nullopt, std::nullopt, std::nullopt};
+  return TakeFiles{bvh.stem().string(), bvh, {}, {}, {}, {}};
 }
 
 FolderSummary summarizeFolder(const fs::path& folder, JobControl& control) {
@@ -97,7 +97,7 @@ void MainWindow::openPaths(const QStringList& paths) {
   if (!bvh.isEmpty() && audio.isEmpty() && transcript.isEmpty()) {
     openMotionFile(bvh);
   } else if (!bvh.isEmpty()) {
-    TakeFiles files{QFileInfo(bvh).completeBaseName().toStdString(), absolute(bvh), {}, {}, {}};
+    TakeFiles files{QFileInfo(bvh).completeBaseName().toStdString(), absolute(bvh), {}, {}, {}, {}};
     if (!audio.isEmpty()) files.wav = absolute(audio);
     if (!transcript.isEmpty()) files.tsv = absolute(transcript);
     openTake(files);
@@ -191,8 +191,8 @@ void MainWindow::openDemoTake() {
   const DemoTakePaths paths = demoTakePaths(dir, 1, true);
   if (fs::exists(paths.bvh) && fs::exists(paths.wav)) {
     openFolder(QString::fromStdString(dir.string()), false);
-    openTake(
-        TakeFiles{tr("Demo take").toStdString(), paths.bvh, paths.wav, std::nullopt, std::nullopt});
+    openTake(TakeFiles{tr("Demo take").toStdString(), paths.bvh, paths.wav, std::nullopt,
+                       std::nullopt, std::nullopt});
     return;
   }
   auto written = std::make_shared<Result<DemoTakePaths>>(Error{});
@@ -218,7 +218,7 @@ void MainWindow::openDemoTake() {
         }
         openFolder(QString::fromStdString(written->value().bvh.parent_path().string()), false);
         openTake(TakeFiles{tr("Demo take").toStdString(), written->value().bvh,
-                           written->value().wav, std::nullopt, std::nullopt});
+                           written->value().wav, std::nullopt, std::nullopt, std::nullopt});
       });
 }
 
