@@ -29,8 +29,7 @@ struct Error {
 
 /// Either a value or an Error. Access to the wrong alternative throws
 /// std::bad_variant_access, which is a programming error, not an input error.
-template <class T>
-class Result {
+template <class T> class Result {
 public:
   Result(T value) : state_(std::move(value)) {}
   Result(Error error) : state_(std::move(error)) {}

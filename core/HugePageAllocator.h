@@ -1,24 +1,21 @@
 #pragma once
 
-#include <sys/mman.h>
-
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <sys/mman.h>
 
 namespace twh {
 
 /// Allocator for big flat arrays (a take's channel values are hundreds of MB): blocks of
 /// 2 MB or more are 2 MB-aligned and advised as transparent huge pages, which turns the
 /// ~50,000 page faults of first touch into ~100. Smaller blocks come from operator new.
-template <class T>
-struct HugePageAllocator {
+template <class T> struct HugePageAllocator {
   using value_type = T;
   static constexpr std::size_t kHugePage = 2u << 20;
 
   HugePageAllocator() = default;
-  template <class U>
-  HugePageAllocator(const HugePageAllocator<U>&) {}
+  template <class U> HugePageAllocator(const HugePageAllocator<U>&) {}
 
   T* allocate(std::size_t n) {
     std::size_t bytes = n * sizeof(T);
@@ -31,12 +28,13 @@ struct HugePageAllocator {
   }
 
   void deallocate(T* block, std::size_t n) {
-    if (n * sizeof(T) < kHugePage) ::operator delete(block);
-    else std::free(block);
+    if (n * sizeof(T) < kHugePage)
+      ::operator delete(block);
+    else
+      std::free(block);
   }
 
-  template <class U>
-  bool operator==(const HugePageAllocator<U>&) const { return true; }
+  template <class U> bool operator==(const HugePageAllocator<U>&) const { return true; }
 };
 
 } // namespace twh

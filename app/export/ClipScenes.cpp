@@ -52,7 +52,8 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
   }
   out.panes_ = render::layoutPanes(out.layout_, settings.width, settings.height);
   if (!settings.character.empty()) {
-    auto mesh = render::importCharacter(settings.character, input.take.skeleton, input.roles, input.floor);
+    auto mesh =
+        render::importCharacter(settings.character, input.take.skeleton, input.roles, input.floor);
     if (!mesh) return mesh.error();
     out.mesh_ = mesh.value();
   } else {

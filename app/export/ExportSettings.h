@@ -45,8 +45,8 @@ struct LabelledMotion {
 struct ExportInput {
   std::string takeName; ///< burnt in; the BVH's file stem from the CLI
   Motion take;
-  SkeletonRoles roles; ///< of take.skeleton
-  double floor = 0.0;  ///< groundHeight of the take
+  SkeletonRoles roles;        ///< of take.skeleton
+  double floor = 0.0;         ///< groundHeight of the take
   std::optional<Audio> audio; ///< the take's speech; none gives a silent clip
   std::vector<LabelledMotion> models;
   std::optional<AnnotationDocument> annotations; ///< the take's tiers, for the label burn-in

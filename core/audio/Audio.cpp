@@ -1,9 +1,8 @@
 #include "core/audio/Audio.h"
 
-#include <sndfile.h>
-
 #include <algorithm>
 #include <cmath>
+#include <sndfile.h>
 
 namespace twh {
 
@@ -22,10 +21,14 @@ enum class SampleKind { Pcm16, Pcm24, Pcm32, Normalised };
 
 SampleKind sampleKind(int format) {
   switch (format & SF_FORMAT_SUBMASK) {
-  case SF_FORMAT_PCM_16: return SampleKind::Pcm16;
-  case SF_FORMAT_PCM_24: return SampleKind::Pcm24;
-  case SF_FORMAT_PCM_32: return SampleKind::Pcm32;
-  default: return SampleKind::Normalised;
+  case SF_FORMAT_PCM_16:
+    return SampleKind::Pcm16;
+  case SF_FORMAT_PCM_24:
+    return SampleKind::Pcm24;
+  case SF_FORMAT_PCM_32:
+    return SampleKind::Pcm32;
+  default:
+    return SampleKind::Normalised;
   }
 }
 
@@ -68,9 +71,15 @@ Result<AudioReader> AudioReader::open(const std::filesystem::path& path) {
   return AudioReader(std::move(state));
 }
 
-int AudioReader::sampleRate() const { return state_->info.samplerate; }
-int AudioReader::channels() const { return state_->info.channels; }
-std::int64_t AudioReader::frames() const { return state_->info.frames; }
+int AudioReader::sampleRate() const {
+  return state_->info.samplerate;
+}
+int AudioReader::channels() const {
+  return state_->info.channels;
+}
+std::int64_t AudioReader::frames() const {
+  return state_->info.frames;
+}
 
 std::size_t AudioReader::read(std::span<float> out) {
   State& s = *state_;
@@ -156,7 +165,8 @@ Audio Audio::slice(double startSeconds, double endSeconds) const {
   Audio out;
   out.sampleRate = sampleRate;
   out.sourceChannels = sourceChannels;
-  out.samples.assign(samples.begin() + std::ptrdiff_t(begin), samples.begin() + std::ptrdiff_t(end));
+  out.samples.assign(samples.begin() + std::ptrdiff_t(begin),
+                     samples.begin() + std::ptrdiff_t(end));
   return out;
 }
 

@@ -1,22 +1,24 @@
 #pragma once
 
+#include "core/Error.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <span>
 #include <vector>
 
-#include "core/Error.h"
-
 namespace twh {
 
 /// Mono audio as float samples in [-1, 1] at the file's own rate.
 struct Audio {
   int sampleRate = 0;
-  int sourceChannels = 1;  ///< channels in the file, averaged into `samples`
+  int sourceChannels = 1; ///< channels in the file, averaged into `samples`
   std::vector<float> samples;
 
-  double durationSeconds() const { return sampleRate > 0 ? double(samples.size()) / sampleRate : 0.0; }
+  double durationSeconds() const {
+    return sampleRate > 0 ? double(samples.size()) / sampleRate : 0.0;
+  }
   /// Samples [round(start*rate), round(end*rate)), clamped to the audio.
   Audio slice(double startSeconds, double endSeconds) const;
 };

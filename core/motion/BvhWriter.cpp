@@ -1,9 +1,9 @@
 #include "core/motion/BvhWriter.h"
 
+#include "core/io/AtomicFile.h"
+
 #include <algorithm>
 #include <charconv>
-
-#include "core/io/AtomicFile.h"
 
 namespace twh {
 
@@ -12,7 +12,8 @@ namespace {
 void appendNumber(std::string& out, double value, int decimals) {
   char buffer[64];
   auto result = decimals < 0 ? std::to_chars(buffer, buffer + sizeof buffer, value)
-                             : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+                             : std::to_chars(buffer, buffer + sizeof buffer, value,
+                                             std::chars_format::fixed, decimals);
   out.append(buffer, result.ptr);
 }
 
@@ -27,7 +28,8 @@ void writeOffset(std::string& out, const glm::dvec3& offset, int decimals) {
 
 void writeJoint(std::string& out, const Skeleton& skeleton, int joint, int depth, int decimals) {
   const std::string indent(std::size_t(depth), '\t');
-  out += indent + (skeleton.parents[std::size_t(joint)] < 0 ? "ROOT " : "JOINT ") + skeleton.names[std::size_t(joint)] + "\n";
+  out += indent + (skeleton.parents[std::size_t(joint)] < 0 ? "ROOT " : "JOINT ") +
+         skeleton.names[std::size_t(joint)] + "\n";
   out += indent + "{\n" + indent + "\t";
   // Offsets keep full precision: they define the skeleton, not the animation.
   writeOffset(out, skeleton.offsets[std::size_t(joint)], decimals < 0 ? -1 : std::max(decimals, 6));
@@ -40,7 +42,8 @@ void writeJoint(std::string& out, const Skeleton& skeleton, int joint, int depth
     }
     out += '\n';
   }
-  for (int child : skeleton.children(joint)) writeJoint(out, skeleton, child, depth + 1, decimals);
+  for (int child : skeleton.children(joint))
+    writeJoint(out, skeleton, child, depth + 1, decimals);
   for (const EndSite& site : skeleton.endSites) {
     if (site.parent != joint) continue;
     out += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\t";
@@ -50,8 +53,7 @@ void writeJoint(std::string& out, const Skeleton& skeleton, int joint, int depth
   out += indent + "}\n";
 }
 
-template <class Sink>
-void emit(Sink&& sink, const Motion& motion, const BvhWriteOptions& options) {
+template <class Sink> void emit(Sink&& sink, const Motion& motion, const BvhWriteOptions& options) {
   std::string text = "HIERARCHY\n";
   const Skeleton& skeleton = motion.skeleton;
   for (std::size_t j = 0; j < skeleton.jointCount(); ++j)
@@ -81,10 +83,12 @@ void emit(Sink&& sink, const Motion& motion, const BvhWriteOptions& options) {
 } // namespace
 
 void writeBvh(std::ostream& out, const Motion& motion, const BvhWriteOptions& options) {
-  emit([&](const std::string& text) { out.write(text.data(), std::streamsize(text.size())); }, motion, options);
+  emit([&](const std::string& text) { out.write(text.data(), std::streamsize(text.size())); },
+       motion, options);
 }
 
-Result<Done> writeBvhFile(const std::filesystem::path& path, const Motion& motion, const BvhWriteOptions& options) {
+Result<Done> writeBvhFile(const std::filesystem::path& path, const Motion& motion,
+                          const BvhWriteOptions& options) {
   auto file = AtomicFile::create(path);
   if (!file) return file.error();
   emit([&](const std::string& text) { file->write(text); }, motion, options);

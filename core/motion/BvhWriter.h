@@ -1,10 +1,10 @@
 #pragma once
 
-#include <filesystem>
-#include <ostream>
-
 #include "core/Error.h"
 #include "core/motion/Motion.h"
+
+#include <filesystem>
+#include <ostream>
 
 namespace twh {
 

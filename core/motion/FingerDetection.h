@@ -1,9 +1,9 @@
 #pragma once
 
-#include <cstddef>
-
 #include "core/motion/JointRoles.h"
 #include "core/motion/Motion.h"
+
+#include <cstddef>
 
 namespace twh {
 

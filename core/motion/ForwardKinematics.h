@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/motion/Motion.h"
+#include "core/motion/Transform.h"
+
 #include <cstddef>
 #include <span>
 #include <vector>
-
-#include "core/motion/Motion.h"
-#include "core/motion/Transform.h"
 
 namespace twh {
 
@@ -35,9 +35,11 @@ std::vector<Transform> worldPose(const Motion& motion, std::size_t frame);
 
 /// World transforms for frames [first, first + count), frame-major, jointCount() per
 /// frame, written into `out` (count * jointCount() entries).
-void worldPoses(const Motion& motion, std::size_t first, std::size_t count, std::span<Transform> out);
+void worldPoses(const Motion& motion, std::size_t first, std::size_t count,
+                std::span<Transform> out);
 
 /// World position of each end site for a pose computed by worldPose.
-std::vector<glm::dvec3> endSitePositions(const Skeleton& skeleton, std::span<const Transform> worlds);
+std::vector<glm::dvec3> endSitePositions(const Skeleton& skeleton,
+                                         std::span<const Transform> worlds);
 
 } // namespace twh

@@ -158,8 +158,9 @@ Result<SkeletonRoles> applyRoleOverrides(const Skeleton& skeleton, SkeletonRoles
       return fail("a " + std::string(roleName(info.role)) + " needs \"side\": left or right");
     if (skeleton.parents[std::size_t(joint)] < 0 && !centred && info.role != JointRole::Other &&
         info.role != JointRole::Helper && info.role != JointRole::Spine)
-      return fail("joint \"" + name->get<std::string>() + "\" is a root: it can be pelvis, head, spine, " +
-                  "helper or other, not " + std::string(roleName(info.role)));
+      return fail("joint \"" + name->get<std::string>() +
+                  "\" is a root: it can be pelvis, head, spine, " + "helper or other, not " +
+                  std::string(roleName(info.role)));
     const auto finger = entry.find("finger");
     const auto segment = entry.find("segment");
     const bool hasFinger = finger != entry.end() && !finger->is_null();

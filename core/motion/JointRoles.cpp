@@ -429,7 +429,8 @@ void classifyLeg(Builder& b, const std::vector<int>& path, BodySide side) {
     for (std::size_t k = from + 1; k < path.size(); ++k) {
       d += tree.incoming[std::size_t(path[k])];
       if (tree.coincident(path[k])) continue;
-      if (best < 0 || std::abs(d - length) < bestError) best = int(k), bestError = std::abs(d - length);
+      if (best < 0 || std::abs(d - length) < bestError)
+        best = int(k), bestError = std::abs(d - length);
     }
     return best;
   };
@@ -1005,8 +1006,10 @@ std::vector<std::string> SkeletonRoles::missingParts() const {
   if (head < 0) out.push_back("head");
   for (std::size_t s : {kLeft, kRight}) {
     const std::string side = s == kLeft ? "left " : "right ";
-    if (hands[s] < 0) out.push_back(side + "hand");
-    else if (fingers[s].empty()) out.push_back(side + "fingers");
+    if (hands[s] < 0)
+      out.push_back(side + "hand");
+    else if (fingers[s].empty())
+      out.push_back(side + "fingers");
     if (feet[s].empty()) out.push_back(side + "foot");
   }
   return out;

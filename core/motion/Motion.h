@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/HugePageAllocator.h"
+#include "core/motion/Skeleton.h"
+
 #include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
-
-#include "core/HugePageAllocator.h"
-#include "core/motion/Skeleton.h"
 
 namespace twh {
 
@@ -15,7 +15,7 @@ namespace twh {
 /// doubles so that a file written back reproduces what was read.
 struct Motion {
   Skeleton skeleton;
-  double frameTime = 1.0 / 90.0;  ///< seconds per frame, > 0
+  double frameTime = 1.0 / 90.0; ///< seconds per frame, > 0
   std::size_t frameCount = 0;
   std::vector<double, HugePageAllocator<double>> values;
 

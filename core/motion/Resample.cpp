@@ -1,18 +1,18 @@
 #include "core/motion/Resample.h"
 
+#include "core/motion/Rotation.h"
+
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/quaternion.hpp>
-
-#include "core/motion/Rotation.h"
 
 namespace twh {
 
 namespace {
 
 /// Source position of a target time, snapped onto a source frame when within rounding.
-void sourcePosition(double time, double frameTime, std::size_t lastFrame, std::size_t& index, double& fraction) {
+void sourcePosition(double time, double frameTime, std::size_t lastFrame, std::size_t& index,
+                    double& fraction) {
   const double position = time / frameTime;
   const double nearest = std::round(position);
   if (std::abs(position - nearest) < 1e-6) {

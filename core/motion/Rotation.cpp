@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/matrix_access.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -18,13 +17,14 @@ glm::dquat axisRotation(int axis, double degrees) {
   const double half = 0.5 * degrees / kDegrees;
   const double s = std::sin(half);
   glm::dquat q(std::cos(half), 0.0, 0.0, 0.0);
-  q[axis] = s;  // glm::dquat indexes x, y, z, w
+  q[axis] = s; // glm::dquat indexes x, y, z, w
   return q;
 }
 
 glm::dquat eulerToQuat(std::span<const double> degrees, std::span<const std::uint8_t> axes) {
   glm::dquat q(1.0, 0.0, 0.0, 0.0);
-  for (std::size_t i = 0; i < axes.size(); ++i) q = q * axisRotation(axes[i], degrees[i]);
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    q = q * axisRotation(axes[i], degrees[i]);
   return q;
 }
 
@@ -43,7 +43,7 @@ std::array<double, 3> quatToEuler(const glm::dquat& q, std::span<const std::uint
   std::uint8_t i = axes[0], j = axes[1];
   std::uint8_t k = axes.size() == 3 ? axes[2] : std::uint8_t(3 - i - j);
   const glm::dmat3 m = glm::mat3_cast(q);
-  auto at = [&](int row, int col) { return m[col][row]; };  // glm is column-major
+  auto at = [&](int row, int col) { return m[col][row]; }; // glm is column-major
   // For R = Ri(a) Rj(b) Rk(c): with s = +1 for a cyclic order (XYZ, YZX, ZXY), -1 otherwise,
   // R(i,k) = s sin b, R(j,k) = -s sin a cos b, R(k,k) = cos a cos b,
   // R(i,j) = -s cos b sin c, R(i,i) = cos b cos c.

@@ -1,9 +1,8 @@
 #pragma once
 
 #include <array>
-#include <span>
-
 #include <glm/gtc/quaternion.hpp>
+#include <span>
 
 namespace twh {
 

@@ -6,19 +6,29 @@ namespace twh {
 
 std::string_view channelName(ChannelType type) {
   switch (type) {
-  case ChannelType::Xposition: return "Xposition";
-  case ChannelType::Yposition: return "Yposition";
-  case ChannelType::Zposition: return "Zposition";
-  case ChannelType::Xrotation: return "Xrotation";
-  case ChannelType::Yrotation: return "Yrotation";
-  case ChannelType::Zrotation: return "Zrotation";
+  case ChannelType::Xposition:
+    return "Xposition";
+  case ChannelType::Yposition:
+    return "Yposition";
+  case ChannelType::Zposition:
+    return "Zposition";
+  case ChannelType::Xrotation:
+    return "Xrotation";
+  case ChannelType::Yrotation:
+    return "Yrotation";
+  case ChannelType::Zrotation:
+    return "Zrotation";
   }
   return "?";
 }
 
-bool isRotation(ChannelType type) { return type >= ChannelType::Xrotation; }
+bool isRotation(ChannelType type) {
+  return type >= ChannelType::Xrotation;
+}
 
-int channelAxis(ChannelType type) { return int(type) % 3; }
+int channelAxis(ChannelType type) {
+  return int(type) % 3;
+}
 
 int Skeleton::find(std::string_view name) const {
   for (std::size_t j = 0; j < names.size(); ++j)

@@ -1,20 +1,26 @@
 #pragma once
 
+#include "core/Error.h"
+
 #include <array>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <glm/vec3.hpp>
-
-#include "core/Error.h"
-
 namespace twh {
 
 /// One channel of a BVH joint, in the order the file lists them.
-enum class ChannelType : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class ChannelType : std::uint8_t {
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation
+};
 
 /// "Xrotation" and the like, as BVH spells them.
 std::string_view channelName(ChannelType type);
@@ -24,8 +30,8 @@ int channelAxis(ChannelType type);
 
 /// Where a joint's values sit in a motion frame and what they mean.
 struct JointChannels {
-  std::uint32_t first = 0;  ///< index of the joint's first value in a frame
-  std::uint8_t count = 0;   ///< 0 to 6
+  std::uint32_t first = 0; ///< index of the joint's first value in a frame
+  std::uint8_t count = 0;  ///< 0 to 6
   std::array<ChannelType, 6> types{};
 };
 

@@ -52,7 +52,6 @@ public:
   std::vector<glm::dquat> nearestNeighbour(const TakeFrames& take) const;
 
 private:
-
   /// Writes training frame `f` of `take` into reference row `row`.
   void store(std::size_t row, const TakeFrames& take, std::size_t f);
 

@@ -61,8 +61,7 @@ Result<FingerChains> readFingerChains(const Motion& motion, const SynthesisLayou
   return chainsAt(motion, layout, *tips, locals);
 }
 
-Result<std::vector<glm::dvec3>> fingertipTrack(const Motion& motion,
-                                               const SynthesisLayout& layout,
+Result<std::vector<glm::dvec3>> fingertipTrack(const Motion& motion, const SynthesisLayout& layout,
                                                const std::string& file) {
   auto tips = findTips(motion.skeleton, layout, file);
   if (!tips) return tips.error();

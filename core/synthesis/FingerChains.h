@@ -36,8 +36,7 @@ Result<FingerChains> readFingerChains(const Motion& motion, const SynthesisLayou
 /// Fingertip positions in the wrist frame (fingertipCount() a frame, cm) of every frame of
 /// a take, through the take's own local pose (rotations and offsets of that frame).
 /// Refuses what readFingerChains refuses.
-Result<std::vector<glm::dvec3>> fingertipTrack(const Motion& motion,
-                                               const SynthesisLayout& layout,
+Result<std::vector<glm::dvec3>> fingertipTrack(const Motion& motion, const SynthesisLayout& layout,
                                                const std::string& file);
 
 /// Fingertip positions in the wrist frame for one frame of local finger rotations (the

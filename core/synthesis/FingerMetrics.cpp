@@ -27,8 +27,8 @@ Result<double> angleSumDegrees(const Motion& synthesized, const Motion& captured
   for (std::size_t f = 0; f < captured.frameCount; ++f)
     for (int joint : fingers) {
       // The angle of the relative rotation, from atan2 (exactly 0 for equal rotations).
-      const glm::dquat r = glm::conjugate(jointRotation(synthesized, f, joint)) *
-                           jointRotation(captured, f, joint);
+      const glm::dquat r =
+          glm::conjugate(jointRotation(synthesized, f, joint)) * jointRotation(captured, f, joint);
       sum += glm::degrees(2.0 * std::atan2(glm::length(glm::dvec3(r.x, r.y, r.z)), std::abs(r.w)));
     }
   return sum;

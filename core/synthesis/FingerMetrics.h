@@ -44,8 +44,8 @@ public:
   /// Adds one take: the synthesized and captured versions, `layout` built from its
   /// skeleton. Refuses what fingerAngleErrorDegrees and fingertipTrack refuse (`file` names
   /// the take).
-  Result<Done> add(const Motion& synthesized, const Motion& captured,
-                   const SynthesisLayout& layout, const std::string& file);
+  Result<Done> add(const Motion& synthesized, const Motion& captured, const SynthesisLayout& layout,
+                   const std::string& file);
   /// The figures over every take added so far (all zero before the first).
   FingerScores scores() const;
 

@@ -4,17 +4,16 @@
 #include "core/motion/Resample.h"
 #include "core/motion/Rotation.h"
 
-#include <functional>
-
 #include <cmath>
+#include <functional>
 
 namespace twh {
 
 namespace {
 
-constexpr JointRole kBodyRoles[] = {JointRole::Pelvis,   JointRole::Spine,   JointRole::Neck,
-                                    JointRole::Head,     JointRole::Clavicle, JointRole::UpperArm,
-                                    JointRole::Twist,    JointRole::Forearm, JointRole::Hand};
+constexpr JointRole kBodyRoles[] = {JointRole::Pelvis, JointRole::Spine,    JointRole::Neck,
+                                    JointRole::Head,   JointRole::Clavicle, JointRole::UpperArm,
+                                    JointRole::Twist,  JointRole::Forearm,  JointRole::Hand};
 constexpr BodySide kSides[] = {BodySide::Left, BodySide::Right};
 
 bool required(JointRole role) {
@@ -129,7 +128,9 @@ public:
   }
 
   /// The take's pelvis in the world at the last frame carried.
-  glm::dvec3 pelvis(int takePelvis) const { return takeWorlds_[std::size_t(takePelvis)].translation; }
+  glm::dvec3 pelvis(int takePelvis) const {
+    return takeWorlds_[std::size_t(takePelvis)].translation;
+  }
 
 private:
   const Motion& take_;
@@ -169,8 +170,9 @@ Motion retargetMotion(const Motion& take, const SynthesisSkeleton& model,
       const JointSampling& s = target.sampling[j];
       for (std::size_t axis = 0; axis < 3; ++axis)
         if (s.position[axis] >= 0)
-          row[std::size_t(s.position[axis])] =
-              j == std::size_t(root) ? locals[j].translation[int(axis)] : target.offsets[j][int(axis)];
+          row[std::size_t(s.position[axis])] = j == std::size_t(root)
+                                                   ? locals[j].translation[int(axis)]
+                                                   : target.offsets[j][int(axis)];
       const auto angles = quatToEuler(locals[j].rotation, {s.rotationAxis.data(), s.rotationCount});
       for (std::size_t r = 0; r < s.rotationCount; ++r)
         row[std::size_t(s.rotationIndex[r])] =
@@ -181,9 +183,9 @@ Motion retargetMotion(const Motion& take, const SynthesisSkeleton& model,
   return out;
 }
 
-std::vector<glm::dquat> fingersToTake(std::span<const glm::dquat> modelFingers,
-                                      std::size_t frames, const SynthesisSkeleton& model,
-                                      const Skeleton& take, const SkeletonMapping& mapping) {
+std::vector<glm::dquat> fingersToTake(std::span<const glm::dquat> modelFingers, std::size_t frames,
+                                      const SynthesisSkeleton& model, const Skeleton& take,
+                                      const SkeletonMapping& mapping) {
   const SynthesisLayout& layout = model.layout;
   const std::size_t modelCount = layout.fingerJointCount(), takeCount = mapping.takeFingers.size();
   std::vector<glm::dquat> out(frames * takeCount);
@@ -194,13 +196,15 @@ std::vector<glm::dquat> fingersToTake(std::span<const glm::dquat> modelFingers,
     for (std::size_t i = 0; i < modelCount; ++i) {
       const auto joint = std::size_t(layout.fingers[i]);
       const int parent = model.skeleton.parents[joint];
-      modelRelative[joint] = (parent >= 0 ? modelRelative[std::size_t(parent)] : glm::dquat(1, 0, 0, 0)) *
-                             modelFingers[f * modelCount + i];
+      modelRelative[joint] =
+          (parent >= 0 ? modelRelative[std::size_t(parent)] : glm::dquat(1, 0, 0, 0)) *
+          modelFingers[f * modelCount + i];
     }
     for (std::size_t i = 0; i < takeCount; ++i) {
       const auto joint = std::size_t(mapping.takeFingers[i]);
       const int above = take.parents[joint];
-      const glm::dquat parent = above >= 0 ? takeRelative[std::size_t(above)] : glm::dquat(1, 0, 0, 0);
+      const glm::dquat parent =
+          above >= 0 ? takeRelative[std::size_t(above)] : glm::dquat(1, 0, 0, 0);
       const int from = mapping.takeFingerFromModel[i];
       takeRelative[joint] =
           from < 0 ? parent : modelRelative[std::size_t(layout.fingers[std::size_t(from)])];

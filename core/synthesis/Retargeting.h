@@ -71,8 +71,8 @@ Motion retargetMotion(const Motion& take, const SynthesisSkeleton& model,
 /// back to the take's finger joints (frames x mapping.takeFingers, local): each take finger
 /// joint takes the rotation relative to the hand of its model counterpart. Joints between
 /// a hand and its fingers (metacarpal helpers that are not fingers) count as unrotated.
-std::vector<glm::dquat> fingersToTake(std::span<const glm::dquat> modelFingers,
-                                      std::size_t frames, const SynthesisSkeleton& model,
-                                      const Skeleton& take, const SkeletonMapping& mapping);
+std::vector<glm::dquat> fingersToTake(std::span<const glm::dquat> modelFingers, std::size_t frames,
+                                      const SynthesisSkeleton& model, const Skeleton& take,
+                                      const SkeletonMapping& mapping);
 
 } // namespace twh

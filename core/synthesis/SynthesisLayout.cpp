@@ -14,7 +14,8 @@ std::string describeRole(JointRole role, BodySide side) {
     if (c == '_') c = ' ';
   if (side == BodySide::Center) return what + " (role " + std::string(roleName(role)) + ")";
   const std::string sideText(sideName(side));
-  return (role == JointRole::Finger ? "fingers on the " + sideText + " hand" : sideText + " " + what) +
+  return (role == JointRole::Finger ? "fingers on the " + sideText + " hand"
+                                    : sideText + " " + what) +
          " (role " + std::string(roleName(role)) + ", side " + sideText + ")";
 }
 

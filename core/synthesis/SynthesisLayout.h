@@ -47,8 +47,8 @@ struct FingerChainRange {
 struct SynthesisLayout {
   SkeletonRoles roles; ///< what the layout was built from
   std::vector<int> upperBody;
-  std::vector<int> fingers;              ///< roles.fingerJoints(): left hand first, thumb..pinky
-  std::vector<FingerChainRange> chains;  ///< left hand's then right hand's, thumb..pinky
+  std::vector<int> fingers;             ///< roles.fingerJoints(): left hand first, thumb..pinky
+  std::vector<FingerChainRange> chains; ///< left hand's then right hand's, thumb..pinky
   std::array<std::vector<std::size_t>, 2> proximal; ///< per hand, indices into `fingers`
   std::array<std::vector<std::size_t>, 2> distal;   ///< per hand, indices into `fingers`
   int head = -1;

@@ -26,7 +26,7 @@ struct TakeFrames {
   std::size_t fingerJoints = 0;        ///< of that layout
   std::uint64_t layoutFingerprint = 0; ///< SynthesisLayout::fingerprint() of that layout
   std::vector<float> inputs;           ///< frames * inputDim
-  std::vector<float> fingerQuats; ///< frames * fingerJoints * 4 (w, x, y, z), sign-continuous
+  std::vector<float> fingerQuats;      ///< frames * fingerJoints * 4 (w, x, y, z), sign-continuous
 };
 
 /// Fills `locals` (one per joint of the posed skeleton) with model frame `frame`'s pose.

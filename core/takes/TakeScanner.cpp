@@ -417,7 +417,8 @@ private:
       if (table == loaded.end()) {
         Result<GeneaMetadata> read = readGeneaMetadata(file->second);
         if (!read) warnings.push_back(read.error().text());
-        table = loaded.emplace(draft.anchor, read ? std::move(read.value()) : GeneaMetadata{}).first;
+        table =
+            loaded.emplace(draft.anchor, read ? std::move(read.value()) : GeneaMetadata{}).first;
       }
       const auto row = table->second.find(lower(takes_[draft.take].name));
       if (row == table->second.end()) continue;

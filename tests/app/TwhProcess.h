@@ -21,14 +21,16 @@ struct TwhRun {
 /// Runs build/bin/twh with arguments (shell-quoted by the caller) and captures both streams.
 inline TwhRun runTwh(const std::string& args) {
   static int counter = 0;
-  const std::filesystem::path errFile = std::filesystem::temp_directory_path() /
-                                        ("twh-cli-err-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
+  const std::filesystem::path errFile =
+      std::filesystem::temp_directory_path() /
+      ("twh-cli-err-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
   const std::string command = std::string(TWH_BIN_DIR) + "/twh " + args + " 2>" + errFile.string();
   TwhRun run;
   std::FILE* pipe = ::popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::array<char, 65536> buffer{};
-  while (std::size_t got = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), got);
+  while (std::size_t got = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    run.out.append(buffer.data(), got);
   const int raw = ::pclose(pipe);
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   std::ifstream err(errFile);

@@ -106,27 +106,30 @@ TEST_CASE("twh synth retargets a Mixamo take at 30 fps and refuses one without a
   CHECK(bodyChanged == 0);
   CHECK(fingerChanged > 0);
 
-  const TwhRun refused = runTwh("synth --model " + model.string() + " --bvh " +
-                                (families / "no_left_hand.bvh").string() + " --out " +
-                                out.string());
+  const TwhRun refused =
+      runTwh("synth --model " + model.string() + " --bvh " +
+             (families / "no_left_hand.bvh").string() + " --out " + out.string());
   CHECK(refused.status == 2);
   CHECK(refused.err.find("the take's skeleton has no left hand (role hand, side left), which "
                          "the model needs") != std::string::npos);
 
   // A roles file that takes the pelvis away refuses the same way; a bad one names its line.
   const fs::path roles = folder() / "mixamo.roles.json";
-  std::ofstream(roles) << "{\"joints\": [{\"name\": \"mixamorig:LeftHand\", \"role\": \"other\"}]}\n";
-  const TwhRun overridden = runTwh("synth --model " + model.string() + " --bvh " +
-                                   (families / "mixamo.bvh").string() + " --out " + out.string() +
-                                   " --roles " + roles.string());
+  std::ofstream(roles)
+      << "{\"joints\": [{\"name\": \"mixamorig:LeftHand\", \"role\": \"other\"}]}\n";
+  const TwhRun overridden =
+      runTwh("synth --model " + model.string() + " --bvh " + (families / "mixamo.bvh").string() +
+             " --out " + out.string() + " --roles " + roles.string());
   CHECK(overridden.status == 2);
   CHECK(overridden.err.find("has no left hand (role hand, side left)") != std::string::npos);
-  std::ofstream(roles, std::ios::trunc) << "{\"joints\": [\n  {\"name\": \"nobody\", \"role\": \"other\"}\n]}\n";
-  const TwhRun bad = runTwh("synth --model " + model.string() + " --bvh " +
-                            (families / "mixamo.bvh").string() + " --out " + out.string() +
-                            " --roles " + roles.string());
+  std::ofstream(roles, std::ios::trunc)
+      << "{\"joints\": [\n  {\"name\": \"nobody\", \"role\": \"other\"}\n]}\n";
+  const TwhRun bad =
+      runTwh("synth --model " + model.string() + " --bvh " + (families / "mixamo.bvh").string() +
+             " --out " + out.string() + " --roles " + roles.string());
   CHECK(bad.status == 2);
-  CHECK(bad.err.find(roles.string() + ":2: the skeleton has no joint \"nobody\"") != std::string::npos);
+  CHECK(bad.err.find(roles.string() + ":2: the skeleton has no joint \"nobody\"") !=
+        std::string::npos);
 }
 
 TEST_CASE("twh synth runs the demo LSTM and VRNN in segments as closely as --exact does") {

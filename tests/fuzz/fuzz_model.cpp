@@ -12,7 +12,8 @@ namespace {
 
 bool sameContents(const twh::ModelFileContents& a, const twh::ModelFileContents& b) {
   return a.spec.architecture == b.spec.architecture && a.spec.preset == b.spec.preset &&
-         twh::sameSkeleton(a.skeleton, b.skeleton) && a.axes == b.axes && a.inputs.mean == b.inputs.mean && a.inputs.std == b.inputs.std &&
+         twh::sameSkeleton(a.skeleton, b.skeleton) && a.axes == b.axes &&
+         a.inputs.mean == b.inputs.mean && a.inputs.std == b.inputs.std &&
          a.outputs.mean == b.outputs.mean && a.outputs.std == b.outputs.std &&
          a.trainingJson == b.trainingJson && a.tensors == b.tensors && a.data == b.data;
 }

@@ -22,16 +22,20 @@ fs::path scratch(const std::string& name) {
 }
 
 template <class Sample>
-void writeWav(const fs::path& path, int rate, int channels, int subtype, const std::vector<Sample>& interleaved) {
+void writeWav(const fs::path& path, int rate, int channels, int subtype,
+              const std::vector<Sample>& interleaved) {
   SF_INFO info{};
   info.samplerate = rate;
   info.channels = channels;
   info.format = SF_FORMAT_WAV | subtype;
   SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
   REQUIRE(file != nullptr);
-  if constexpr (std::is_same_v<Sample, short>) sf_writef_short(file, interleaved.data(), sf_count_t(interleaved.size() / channels));
-  else if constexpr (std::is_same_v<Sample, int>) sf_writef_int(file, interleaved.data(), sf_count_t(interleaved.size() / channels));
-  else sf_writef_float(file, interleaved.data(), sf_count_t(interleaved.size() / channels));
+  if constexpr (std::is_same_v<Sample, short>)
+    sf_writef_short(file, interleaved.data(), sf_count_t(interleaved.size() / channels));
+  else if constexpr (std::is_same_v<Sample, int>)
+    sf_writef_int(file, interleaved.data(), sf_count_t(interleaved.size() / channels));
+  else
+    sf_writef_float(file, interleaved.data(), sf_count_t(interleaved.size() / channels));
   sf_close(file);
 }
 
@@ -80,7 +84,8 @@ TEST_CASE("24-bit, 32-bit and float WAV at several rates load with their own sca
 TEST_CASE("streaming reads in pieces give the same samples as a whole load") {
   const fs::path path = scratch("long.wav");
   std::vector<short> samples(50000);
-  for (std::size_t i = 0; i < samples.size(); ++i) samples[i] = short(10000 * std::sin(0.01 * double(i)));
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    samples[i] = short(10000 * std::sin(0.01 * double(i)));
   writeWav<short>(path, 16000, 1, SF_FORMAT_PCM_16, samples);
   auto whole = readAudio(path);
   REQUIRE(whole.ok());
@@ -88,7 +93,8 @@ TEST_CASE("streaming reads in pieces give the same samples as a whole load") {
   REQUIRE(reader.ok());
   CHECK(reader->frames() == 50000);
   std::vector<float> streamed, piece(777);
-  while (std::size_t got = reader->read(piece)) streamed.insert(streamed.end(), piece.begin(), piece.begin() + std::ptrdiff_t(got));
+  while (std::size_t got = reader->read(piece))
+    streamed.insert(streamed.end(), piece.begin(), piece.begin() + std::ptrdiff_t(got));
   CHECK(streamed == whole->samples);
 }
 
@@ -96,7 +102,8 @@ TEST_CASE("slices are sample-accurate and clamped") {
   Audio audio;
   audio.sampleRate = 100;
   audio.samples.resize(300);
-  for (std::size_t i = 0; i < 300; ++i) audio.samples[i] = float(i);
+  for (std::size_t i = 0; i < 300; ++i)
+    audio.samples[i] = float(i);
   const Audio cut = audio.slice(0.5, 1.25);
   REQUIRE(cut.samples.size() == 75);
   CHECK(cut.samples.front() == 50.0f);
@@ -109,7 +116,11 @@ TEST_CASE("unreadable, non-audio and empty files are refused by name") {
   REQUIRE_FALSE(missing.ok());
   CHECK_THAT(missing.error().text(), Catch::Contains("missing.wav: cannot read audio"));
   const fs::path text = scratch("not-audio.wav");
-  { std::FILE* f = std::fopen(text.c_str(), "w"); std::fputs("hello, this is text", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(text.c_str(), "w");
+    std::fputs("hello, this is text", f);
+    std::fclose(f);
+  }
   CHECK_FALSE(readAudio(text).ok());
   const fs::path empty = scratch("empty.wav");
   writeWav<short>(empty, 16000, 1, SF_FORMAT_PCM_16, {});

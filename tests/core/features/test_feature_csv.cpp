@@ -1,6 +1,5 @@
-#include "core/features/FeatureCsv.h"
-
 #include "core/features/ExtractFeatures.h"
+#include "core/features/FeatureCsv.h"
 #include "tests/core/features/TestAudioFiles.h"
 
 #include <catch2/catch.hpp>

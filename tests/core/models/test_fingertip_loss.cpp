@@ -1,10 +1,10 @@
 #include "core/models/FingertipLoss.h"
-#include "tests/core/models/TwhLayout.h"
 #include "core/models/Synthesize.h"
 #include "core/models/Trainer.h"
 #include "core/motion/BvhReader.h"
 #include "core/synthesis/FingerMetrics.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/core/models/TwhLayout.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

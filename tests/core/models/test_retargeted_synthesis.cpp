@@ -80,9 +80,9 @@ TEST_CASE("training refuses takes of two skeletons, naming the file") {
   train.cacheFolder = dir / "cache";
   auto trained = trainFingerModel({mixamoSet().takes[0], {twh, std::nullopt}}, train);
   REQUIRE_FALSE(trained.ok());
-  CHECK(trained.error().text() ==
-        twh.string() + ": its skeleton's joints differ from those of " +
-            mixamoSet().takes[0].bvh.string() + ": a model is trained on takes of one skeleton");
+  CHECK(trained.error().text() == twh.string() + ": its skeleton's joints differ from those of " +
+                                      mixamoSet().takes[0].bvh.string() +
+                                      ": a model is trained on takes of one skeleton");
 }
 
 TEST_CASE("the shipped TWH models synthesize on a Mixamo take through the retargeting") {
@@ -96,8 +96,8 @@ TEST_CASE("the shipped TWH models synthesize on a Mixamo take through the retarg
   const Motion take = mixamoTake(20, 4242, 30);
   for (const char* name : {"tcn", "lstm", "vrnn"}) {
     INFO(name);
-    auto synthesizer = loadModelFile(fs::path(TWH_RESOURCE_DIR) / "models" /
-                                     (std::string(name) + "-small.twhm"));
+    auto synthesizer =
+        loadModelFile(fs::path(TWH_RESOURCE_DIR) / "models" / (std::string(name) + "-small.twhm"));
     REQUIRE(synthesizer.ok());
     auto synthesized = synthesizeFingers(*synthesizer, take, &audio10, 1, "mixamo.bvh");
     REQUIRE(synthesized.ok());

@@ -1,11 +1,11 @@
 #include "core/features/ExtractFeatures.h"
-#include "tests/core/models/TwhLayout.h"
 #include "core/models/Synthesize.h"
 #include "core/models/Trainer.h"
 #include "core/motion/BvhReader.h"
 #include "core/synthesis/FingerMetrics.h"
 #include "core/synthesis/FingerWriter.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/core/models/TwhLayout.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

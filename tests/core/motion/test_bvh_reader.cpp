@@ -71,7 +71,8 @@ TEST_CASE("an error in a later chunk names its own line when parsing in parallel
   const std::size_t headerLine = std::count(text.begin(), text.begin() + header, '\n') + 1;
   // Damage row 2500 (0-based): line = headerLine + 1 + 2500.
   std::size_t pos = header;
-  for (int i = 0; i < 2501; ++i) pos = text.find('\n', pos) + 1;
+  for (int i = 0; i < 2501; ++i)
+    pos = text.find('\n', pos) + 1;
   text[pos] = 'x';
   auto file = parseBvh(text, "a.bvh", {4});
   REQUIRE_FALSE(file.ok());
@@ -107,9 +108,9 @@ TEST_CASE("rows past Frames: are ignored with a warning, as other tools do") {
 }
 
 TEST_CASE("a brace on the joint's own line, one-line End Sites and blank rows are accepted") {
-  const std::string text =
-      "HIERARCHY\nROOT a {\n OFFSET 1 2 3\n CHANNELS 3 Xrotation Yrotation Zrotation\n End Site { OFFSET 0 0 5 }\n}\n"
-      "MOTION\n\nFrames:   2\nFrame Time:0.5\n1 2 3\n\n  4 5 6  \n\n";
+  const std::string text = "HIERARCHY\nROOT a {\n OFFSET 1 2 3\n CHANNELS 3 Xrotation Yrotation "
+                           "Zrotation\n End Site { OFFSET 0 0 5 }\n}\n"
+                           "MOTION\n\nFrames:   2\nFrame Time:0.5\n1 2 3\n\n  4 5 6  \n\n";
   auto file = parseBvh(text, "brace.bvh");
   REQUIRE(file.ok());
   CHECK(file->motion.frameCount == 2);
@@ -142,13 +143,29 @@ TEST_CASE("the hierarchy alone parses for the demo generator") {
 }
 
 TEST_CASE("numbers parse to the same doubles as std::from_chars, fast path or not") {
-  const std::vector<std::string> samples = {
-      "0", "-0.000000", "91.500000", "-179.999999", "0.0111111", "123456789.012345", "1234567890123456.5",
-      "1e-3", "-2.5E+2", "+7.25", "3.", ".5", "0.1", "0.30000000000000004", "9007199254740993", "-1.7976931348623157e308",
-      "4.9406564584124654e-324", "0.000000000000000000001"};
-  std::string text = "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Xposition\n}\nMOTION\nFrames: " +
-                     std::to_string(samples.size()) + "\nFrame Time: 0.1\n";
-  for (const std::string& s : samples) text += s + "\n";
+  const std::vector<std::string> samples = {"0",
+                                            "-0.000000",
+                                            "91.500000",
+                                            "-179.999999",
+                                            "0.0111111",
+                                            "123456789.012345",
+                                            "1234567890123456.5",
+                                            "1e-3",
+                                            "-2.5E+2",
+                                            "+7.25",
+                                            "3.",
+                                            ".5",
+                                            "0.1",
+                                            "0.30000000000000004",
+                                            "9007199254740993",
+                                            "-1.7976931348623157e308",
+                                            "4.9406564584124654e-324",
+                                            "0.000000000000000000001"};
+  std::string text =
+      "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Xposition\n}\nMOTION\nFrames: " +
+      std::to_string(samples.size()) + "\nFrame Time: 0.1\n";
+  for (const std::string& s : samples)
+    text += s + "\n";
   auto file = parseBvh(text, "numbers.bvh");
   REQUIRE(file.ok());
   for (std::size_t i = 0; i < samples.size(); ++i) {

@@ -1,14 +1,12 @@
-#include <catch2/catch.hpp>
+#include "core/motion/BvhReader.h"
+#include "core/motion/BvhWriter.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
-
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "core/motion/BvhReader.h"
-#include "core/motion/BvhWriter.h"
 
 using namespace twh;
 namespace fs = std::filesystem;

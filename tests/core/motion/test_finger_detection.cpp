@@ -1,10 +1,9 @@
-#include <catch2/catch.hpp>
-
-#include <fstream>
-#include <sstream>
-
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
+
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
 
 using namespace twh;
 
@@ -15,7 +14,8 @@ Motion twoFrameTake(double fingerMotion) {
   std::stringstream text;
   text << in.rdbuf() << "MOTION\nFrames: 2\nFrame Time: 0.0111111\n";
   for (int f = 0; f < 2; ++f) {
-    for (int c = 0; c < 498; ++c) text << (c ? " " : "") << 0;
+    for (int c = 0; c < 498; ++c)
+      text << (c ? " " : "") << 0;
     text << "\n";
   }
   auto file = parseBvh(text.str(), "take.bvh");

@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
-
 #include "core/motion/BvhReader.h"
 #include "core/motion/ForwardKinematics.h"
+
+#include <catch2/catch.hpp>
 
 using namespace twh;
 
@@ -87,5 +87,6 @@ TEST_CASE("worldPoses over a range equals worldPose frame by frame") {
   std::vector<Transform> range(2 * 3);
   worldPoses(file->motion, 0, 2, range);
   const auto second = worldPose(file->motion, 1);
-  for (int j = 0; j < 3; ++j) checkNear(range[3 + j].translation, second[j].translation);
+  for (int j = 0; j < 3; ++j)
+    checkNear(range[3 + j].translation, second[j].translation);
 }

@@ -259,7 +259,8 @@ TEST_CASE("a body without a head keeps both arms") {
     headless.channels.push_back(channels);
   }
   for (const EndSite& site : full.endSites)
-    if (kept[std::size_t(site.parent)] >= 0) headless.endSites.push_back({kept[std::size_t(site.parent)], site.offset});
+    if (kept[std::size_t(site.parent)] >= 0)
+      headless.endSites.push_back({kept[std::size_t(site.parent)], site.offset});
   REQUIRE(headless.validate() == std::nullopt);
   REQUIRE(headless.find("mixamorig:Head") < 0);
   const SkeletonRoles roles = inferJointRoles(headless);

@@ -1,23 +1,25 @@
-#include <catch2/catch.hpp>
-
 #include "core/motion/BvhReader.h"
 #include "core/motion/ForwardKinematics.h"
 #include "core/motion/Resample.h"
 #include "core/motion/Rotation.h"
+
+#include <catch2/catch.hpp>
 
 using namespace twh;
 
 namespace {
 
 Motion twoJointMotion(std::size_t frames, double fps) {
-  std::string text =
-      "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-      " JOINT c\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\n"
-      "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: " + std::to_string(1.0 / fps) + "\n";
+  std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition "
+                     "Zposition Zrotation Xrotation Yrotation\n"
+                     " JOINT c\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n  "
+                     "End Site\n  {\n   OFFSET 0 5 0\n  }\n }\n}\n"
+                     "MOTION\nFrames: " +
+                     std::to_string(frames) + "\nFrame Time: " + std::to_string(1.0 / fps) + "\n";
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = double(f);
-    text += std::to_string(t) + " 0 " + std::to_string(-t) + " " + std::to_string(10 * t) + " 0 0 0 " +
-            std::to_string(20 * t) + " " + std::to_string(-5 * t) + "\n";
+    text += std::to_string(t) + " 0 " + std::to_string(-t) + " " + std::to_string(10 * t) +
+            " 0 0 0 " + std::to_string(20 * t) + " " + std::to_string(-5 * t) + "\n";
   }
   auto file = parseBvh(text, "two.bvh");
   REQUIRE(file.ok());
@@ -39,7 +41,8 @@ TEST_CASE("90 -> 10 fps keeps every ninth frame exactly") {
   REQUIRE(slow.frameCount == 11);
   CHECK(slow.fps() == Approx(10));
   for (std::size_t k = 0; k < slow.frameCount; ++k)
-    for (std::size_t c = 0; c < 9; ++c) CHECK(slow.frame(k)[c] == motion.frame(9 * k)[c]);
+    for (std::size_t c = 0; c < 9; ++c)
+      CHECK(slow.frame(k)[c] == motion.frame(9 * k)[c]);
 }
 
 TEST_CASE("halfway between two frames rotations are slerped and positions lerped") {
@@ -68,7 +71,8 @@ TEST_CASE("10 -> 90 -> 10 comes back to the same frames") {
   CHECK(up.frameCount == 91);
   const Motion down = resampleMotion(up, 10);
   REQUIRE(down.frameCount == motion.frameCount);
-  for (std::size_t i = 0; i < motion.values.size(); ++i) CHECK(down.values[i] == Approx(motion.values[i]).margin(1e-9));
+  for (std::size_t i = 0; i < motion.values.size(); ++i)
+    CHECK(down.values[i] == Approx(motion.values[i]).margin(1e-9));
 }
 
 TEST_CASE("Euler angles stay continuous across the +-180 degree seam") {
@@ -86,10 +90,13 @@ TEST_CASE("sampleMotionAt matches resampleMotion at its frame times and clamps o
   for (std::size_t k : {0, 1, 2, 5, 13, 30}) {
     sampleMotionAt(motion, double(k) / 360.0, values);
     const auto expected = fast.frame(k);
-    for (std::size_t c = 0; c < values.size(); ++c) CHECK(values[c] == Approx(expected[c]).margin(1e-9));
+    for (std::size_t c = 0; c < values.size(); ++c)
+      CHECK(values[c] == Approx(expected[c]).margin(1e-9));
   }
   sampleMotionAt(motion, -1.0, values);
-  CHECK(std::vector<double>(values) == std::vector<double>(motion.frame(0).begin(), motion.frame(0).end()));
+  CHECK(std::vector<double>(values) ==
+        std::vector<double>(motion.frame(0).begin(), motion.frame(0).end()));
   sampleMotionAt(motion, 5.0, values);
-  CHECK(std::vector<double>(values) == std::vector<double>(motion.frame(9).begin(), motion.frame(9).end()));
+  CHECK(std::vector<double>(values) ==
+        std::vector<double>(motion.frame(9).begin(), motion.frame(9).end()));
 }

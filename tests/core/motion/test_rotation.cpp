@@ -1,9 +1,8 @@
-#include <catch2/catch.hpp>
+#include "core/motion/Rotation.h"
 
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
-
-#include "core/motion/Rotation.h"
 
 using namespace twh;
 
@@ -19,10 +18,10 @@ double angleBetween(const glm::dquat& a, const glm::dquat& b) {
 
 TEST_CASE("axis rotations turn vectors the right way (right-handed, degrees)") {
   const glm::dvec3 x(1, 0, 0), y(0, 1, 0);
-  const glm::dvec3 r = axisRotation(2, 90.0) * x;  // Z by 90: X -> Y
+  const glm::dvec3 r = axisRotation(2, 90.0) * x; // Z by 90: X -> Y
   CHECK(r.x == Approx(0.0).margin(1e-12));
   CHECK(r.y == Approx(1.0));
-  const glm::dvec3 s = axisRotation(0, 90.0) * y;  // X by 90: Y -> Z
+  const glm::dvec3 s = axisRotation(0, 90.0) * y; // X by 90: Y -> Z
   CHECK(s.z == Approx(1.0));
 }
 
@@ -37,14 +36,18 @@ TEST_CASE("the first listed channel is the outermost rotation, as BVH defines") 
 }
 
 TEST_CASE("quatToEuler inverts eulerToQuat for all six orders") {
-  const std::array<std::array<std::uint8_t, 3>, 6> orders{{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
-  const std::array<std::array<double, 3>, 6> samples{{{10, 20, 30}, {-170, 80, 5}, {45, -60, 135}, {0, 0, 0}, {179, -1, -179}, {-33, 12, 97}}};
+  const std::array<std::array<std::uint8_t, 3>, 6> orders{
+      {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+  const std::array<std::array<double, 3>, 6> samples{
+      {{10, 20, 30}, {-170, 80, 5}, {45, -60, 135}, {0, 0, 0}, {179, -1, -179}, {-33, 12, 97}}};
   for (const auto& order : orders)
     for (const auto& angles : samples) {
       const glm::dquat q = eulerToQuat(angles, order);
       const auto back = quatToEuler(q, order);
-      INFO("order " << int(order[0]) << int(order[1]) << int(order[2]) << " angles " << angles[0] << " " << angles[1] << " " << angles[2]);
-      for (int i = 0; i < 3; ++i) CHECK(back[i] == Approx(angles[i]).margin(1e-8));
+      INFO("order " << int(order[0]) << int(order[1]) << int(order[2]) << " angles " << angles[0]
+                    << " " << angles[1] << " " << angles[2]);
+      for (int i = 0; i < 3; ++i)
+        CHECK(back[i] == Approx(angles[i]).margin(1e-8));
       CHECK(angleBetween(eulerToQuat(back, order), q) < 1e-6);
     }
 }

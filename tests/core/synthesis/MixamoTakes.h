@@ -22,8 +22,8 @@ inline const SynthesisSkeleton& mixamoSkeleton() {
   static const SynthesisSkeleton skeleton = [] {
     auto file = readBvh(familyFile("mixamo.bvh"));
     REQUIRE(file.ok());
-    auto layout = makeSynthesisLayout(file->motion.skeleton,
-                                      inferJointRoles(file->motion.skeleton), "mixamo.bvh");
+    auto layout = makeSynthesisLayout(file->motion.skeleton, inferJointRoles(file->motion.skeleton),
+                                      "mixamo.bvh");
     REQUIRE(layout.ok());
     return SynthesisSkeleton{file->motion.skeleton, *layout};
   }();
@@ -36,8 +36,8 @@ inline Motion mixamoTake(double seconds, std::uint64_t seed, double fps) {
   options.seconds = seconds;
   options.seed = seed;
   const Motion demo = resampleMotion(generateDemoMotion(options), fps);
-  auto mapping = mapSkeletons(mixamoSkeleton(), demo.skeleton, inferJointRoles(demo.skeleton),
-                              "demo");
+  auto mapping =
+      mapSkeletons(mixamoSkeleton(), demo.skeleton, inferJointRoles(demo.skeleton), "demo");
   REQUIRE(mapping.ok());
   return retargetMotion(demo, mixamoSkeleton(), *mapping);
 }

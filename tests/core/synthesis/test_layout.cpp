@@ -39,9 +39,9 @@ TEST_CASE("the layout of the TWH skeleton has the documented sizes and names") {
   CHECK(layout.upperBodyNames == upperBody);
   std::vector<std::string> fingers;
   for (const char* side : {"b_l_", "b_r_"})
-    for (const char* finger : {"thumb0", "thumb1", "thumb2", "thumb3", "index1", "index2",
-                               "index3", "middle1", "middle2", "middle3", "ring1", "ring2",
-                               "ring3", "pinky1", "pinky2", "pinky3"})
+    for (const char* finger :
+         {"thumb0", "thumb1", "thumb2", "thumb3", "index1", "index2", "index3", "middle1",
+          "middle2", "middle3", "ring1", "ring2", "ring3", "pinky1", "pinky2", "pinky3"})
       fingers.push_back(std::string(side) + finger);
   CHECK(layout.fingerNames == fingers);
   const std::vector<std::size_t> proximal = {0, 1, 4, 7, 10, 13};
@@ -118,7 +118,8 @@ TEST_CASE("a skeleton without a role of the layout is refused by the role") {
   const Motion motion = generateDemoMotion(options);
   SkeletonRoles roles = inferJointRoles(motion.skeleton);
   for (JointRoleInfo& joint : roles.joints)
-    if (joint.role == JointRole::Hand && joint.side == BodySide::Left) joint.role = JointRole::Other;
+    if (joint.role == JointRole::Hand && joint.side == BodySide::Left)
+      joint.role = JointRole::Other;
   roles.index(motion.skeleton);
   auto layout = makeSynthesisLayout(motion.skeleton, roles, "odd.bvh");
   REQUIRE_FALSE(layout.ok());

@@ -57,7 +57,8 @@ TEST_CASE("fingers carried back to the take's skeleton keep their rotations to t
   REQUIRE(mapping.ok());
   // A model frame that turns every TWH finger joint by 10 degrees about its own Z.
   const std::size_t fingers = twh.layout.fingerJointCount();
-  const std::vector<glm::dquat> model(fingers, glm::angleAxis(glm::radians(10.0), glm::dvec3(0, 0, 1)));
+  const std::vector<glm::dquat> model(fingers,
+                                      glm::angleAxis(glm::radians(10.0), glm::dvec3(0, 0, 1)));
   const auto back = fingersToTake(model, 1, twh, mixamo.skeleton, *mapping);
   REQUIRE(back.size() == mapping->takeFingers.size());
   // Index1..3 take index1..3; the Mixamo thumb1 takes TWH thumb0 * thumb1 (thumb aligned
@@ -71,8 +72,8 @@ TEST_CASE("a take without a role the model needs is refused by the role") {
   auto file = readBvh(familyFile("no_left_hand.bvh"));
   REQUIRE(file.ok());
   const Skeleton& skeleton = file->motion.skeleton;
-  auto mapping = mapSkeletons(twhSynthesisSkeleton(), skeleton, inferJointRoles(skeleton),
-                              "no_left_hand.bvh");
+  auto mapping =
+      mapSkeletons(twhSynthesisSkeleton(), skeleton, inferJointRoles(skeleton), "no_left_hand.bvh");
   REQUIRE_FALSE(mapping.ok());
   CHECK(mapping.error().text() == "no_left_hand.bvh: the take's skeleton has no left hand (role "
                                   "hand, side left), which the model needs");

@@ -1,11 +1,10 @@
+#include "core/motion/ForwardKinematics.h"
 #include "core/motion/Rotation.h"
 #include "core/synthesis/FingerEncoding.h"
 #include "core/synthesis/FingerWriter.h"
 #include "core/takes/DemoTakeGenerator.h"
 
 #include <catch2/catch.hpp>
-
-#include "core/motion/ForwardKinematics.h"
 #include <glm/geometric.hpp>
 
 using namespace twh;

@@ -202,8 +202,8 @@ TEST_CASE("fingers move in a hasFingers take and stay fixed in a noFingers take"
     const JointSampling& s = fixed.skeleton.sampling[std::size_t(j)];
     for (std::uint8_t k = 0; k < s.rotationCount; ++k) {
       const std::vector<double> values = channel(fixed, std::size_t(s.rotationIndex[k]));
-      CHECK(std::all_of(values.begin(), values.end(),
-                        [&](double v) { return v == values.front(); }));
+      CHECK(
+          std::all_of(values.begin(), values.end(), [&](double v) { return v == values.front(); }));
     }
   }
   for (const char* name : {"b_r_index1", "b_r_middle2", "b_r_pinky3", "b_l_ring1", "b_l_middle2",

@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/annotations/AnnotationEditor.h"
 #include "app/studio/annotations/AnnotationPanel.h"
 #include "app/studio/annotations/AnnotationTrack.h"
@@ -6,6 +5,7 @@
 #include "app/studio/window/MainWindow.h"
 #include "core/annotations/AnnotationJson.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QAction>
 #include <QListWidget>

@@ -1,10 +1,10 @@
-#include "tests/export/ExportProbe.h"
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/export/ClipExportDialog.h"
 #include "app/studio/timeline/TimelineView.h"
 #include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/export/ExportProbe.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QApplication>
 #include <QComboBox>

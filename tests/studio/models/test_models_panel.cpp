@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/models/FingerErrorTrack.h"
 #include "app/studio/models/ModelsPanel.h"
 #include "app/studio/timeline/TimelineView.h"
@@ -6,6 +5,7 @@
 #include "app/studio/window/MainWindow.h"
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QSignalSpy>
 #include <QTableWidget>

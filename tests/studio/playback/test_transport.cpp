@@ -1,6 +1,6 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/playback/AudioClock.h"
 #include "app/studio/playback/Transport.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <catch2/catch.hpp>
 

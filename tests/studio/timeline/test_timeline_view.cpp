@@ -1,8 +1,8 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/timeline/TimelineView.h"
 #include "app/studio/timeline/WaveformPyramid.h"
 #include "app/studio/timeline/WaveformTrack.h"
 #include "app/studio/view/JointPicking.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QApplication>
 #include <QImage>

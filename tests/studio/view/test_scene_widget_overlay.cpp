@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/annotations/AnnotationEditor.h"
 #include "app/studio/take/TakeBrowser.h"
 #include "app/studio/view/JointPicking.h"
@@ -6,6 +5,7 @@
 #include "app/studio/window/MainWindow.h"
 #include "core/annotations/TierTemplates.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QApplication>
 #include <QImage>

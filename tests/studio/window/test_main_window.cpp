@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/playback/PlaybackStatus.h"
 #include "app/studio/take/InspectorPanel.h"
 #include "app/studio/take/TakeBrowser.h"
@@ -8,6 +7,7 @@
 #include "app/studio/window/MainWindow.h"
 #include "app/studio/window/ShortcutsDialog.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -185,7 +185,8 @@ TEST_CASE("a take of another naming family shows its fingers and roles, which a 
   window.openRolesFile(QString::fromStdString(roles.string()));
   REQUIRE(processUntil([&] { return !window.jobs().isRunning(); }));
   CHECK(window.lastError().contains("clip.roles.json:1: the skeleton has no joint \"Tail\""));
-  CHECK(window.inspector().jointRole("Chest2").toStdString() == "neck (from file)"); // the take stays open
+  CHECK(window.inspector().jointRole("Chest2").toStdString() ==
+        "neck (from file)"); // the take stays open
 }
 
 TEST_CASE("a cancelled load leaves the window as it was", "[window]") {
