@@ -49,7 +49,8 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
   out.referenceGhost_ = settings.referenceGhost;
   out.cameraOptions_ = settings.cameraOptions;
   if (!settings.character.empty()) {
-    auto mesh = render::importCharacter(settings.character, input.take.skeleton, input.roles, input.floor);
+    auto mesh =
+        render::importCharacter(settings.character, input.take.skeleton, input.roles, input.floor);
     if (!mesh) return mesh.error();
     out.mesh_ = mesh.value();
   } else {

@@ -1,13 +1,13 @@
-#include <catch2/catch.hpp>
+#include "core/motion/BvhReader.h"
+#include "tests/support/MalformedCorpus.h"
+#include "tests/support/TextFiles.h"
 
+#include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include "core/motion/BvhReader.h"
 
 using namespace twh;
 namespace fs = std::filesystem;
@@ -16,15 +16,8 @@ namespace {
 
 const std::string kData = TWH_TEST_DATA;
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string twhFile(std::size_t frames, std::size_t rows) {
-  std::string text = readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh");
+  std::string text = test::readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh");
   text += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: 0.0111111\n";
   for (std::size_t r = 0; r < rows; ++r) {
     for (int c = 0; c < 498; ++c) {
@@ -78,7 +71,8 @@ TEST_CASE("an error in a later chunk names its own line when parsing in parallel
   const std::size_t headerLine = std::count(text.begin(), text.begin() + header, '\n') + 1;
   // Damage row 2500 (0-based): line = headerLine + 1 + 2500.
   std::size_t pos = header;
-  for (int i = 0; i < 2501; ++i) pos = text.find('\n', pos) + 1;
+  for (int i = 0; i < 2501; ++i)
+    pos = text.find('\n', pos) + 1;
   text[pos] = 'x';
   auto file = parseBvh(text, "a.bvh", {4});
   REQUIRE_FALSE(file.ok());
@@ -114,9 +108,9 @@ TEST_CASE("rows past Frames: are ignored with a warning, as other tools do") {
 }
 
 TEST_CASE("a brace on the joint's own line, one-line End Sites and blank rows are accepted") {
-  const std::string text =
-      "HIERARCHY\nROOT a {\n OFFSET 1 2 3\n CHANNELS 3 Xrotation Yrotation Zrotation\n End Site { OFFSET 0 0 5 }\n}\n"
-      "MOTION\n\nFrames:   2\nFrame Time:0.5\n1 2 3\n\n  4 5 6  \n\n";
+  const std::string text = "HIERARCHY\nROOT a {\n OFFSET 1 2 3\n CHANNELS 3 Xrotation Yrotation "
+                           "Zrotation\n End Site { OFFSET 0 0 5 }\n}\n"
+                           "MOTION\n\nFrames:   2\nFrame Time:0.5\n1 2 3\n\n  4 5 6  \n\n";
   auto file = parseBvh(text, "brace.bvh");
   REQUIRE(file.ok());
   CHECK(file->motion.frameCount == 2);
@@ -127,20 +121,8 @@ TEST_CASE("a brace on the joint's own line, one-line End Sites and blank rows ar
 }
 
 TEST_CASE("every file of the malformed corpus is refused with its expected message") {
-  const fs::path dir = fs::path(kData) / "malformed" / "bvh";
-  int checked = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".bvh") continue;
-    const fs::path expectedPath = fs::path(entry.path()).replace_extension(".expected");
-    INFO(entry.path().filename().string());
-    REQUIRE(fs::exists(expectedPath));
-    std::string expected = readText(expectedPath);
-    while (!expected.empty() && expected.back() == '\n') expected.pop_back();
-    auto file = readBvh(entry.path());
-    REQUIRE_FALSE(file.ok());
-    CHECK(file.error().text() == entry.path().string() + expected);
-    ++checked;
-  }
+  const int checked = test::checkMalformedCorpus(
+      "bvh", ".bvh", [](const fs::path& file) { return test::errorText(readBvh(file)); });
   CHECK(checked >= 30);
 }
 
@@ -154,19 +136,36 @@ TEST_CASE("a missing file and a folder are refused by name") {
 }
 
 TEST_CASE("the hierarchy alone parses for the demo generator") {
-  auto skeleton = parseBvhHierarchy(readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh"), "twh");
+  auto skeleton = parseBvhHierarchy(
+      test::readText(fs::path(TWH_RESOURCE_DIR) / "twh-skeleton-hierarchy.bvh"), "twh");
   REQUIRE(skeleton.ok());
   CHECK(skeleton->jointCount() == 83);
 }
 
 TEST_CASE("numbers parse to the same doubles as std::from_chars, fast path or not") {
-  const std::vector<std::string> samples = {
-      "0", "-0.000000", "91.500000", "-179.999999", "0.0111111", "123456789.012345", "1234567890123456.5",
-      "1e-3", "-2.5E+2", "+7.25", "3.", ".5", "0.1", "0.30000000000000004", "9007199254740993", "-1.7976931348623157e308",
-      "4.9406564584124654e-324", "0.000000000000000000001"};
-  std::string text = "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Xposition\n}\nMOTION\nFrames: " +
-                     std::to_string(samples.size()) + "\nFrame Time: 0.1\n";
-  for (const std::string& s : samples) text += s + "\n";
+  const std::vector<std::string> samples = {"0",
+                                            "-0.000000",
+                                            "91.500000",
+                                            "-179.999999",
+                                            "0.0111111",
+                                            "123456789.012345",
+                                            "1234567890123456.5",
+                                            "1e-3",
+                                            "-2.5E+2",
+                                            "+7.25",
+                                            "3.",
+                                            ".5",
+                                            "0.1",
+                                            "0.30000000000000004",
+                                            "9007199254740993",
+                                            "-1.7976931348623157e308",
+                                            "4.9406564584124654e-324",
+                                            "0.000000000000000000001"};
+  std::string text =
+      "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Xposition\n}\nMOTION\nFrames: " +
+      std::to_string(samples.size()) + "\nFrame Time: 0.1\n";
+  for (const std::string& s : samples)
+    text += s + "\n";
   auto file = parseBvh(text, "numbers.bvh");
   REQUIRE(file.ok());
   for (std::size_t i = 0; i < samples.size(); ++i) {

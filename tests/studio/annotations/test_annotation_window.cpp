@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/annotations/AnnotationEditor.h"
 #include "app/studio/annotations/AnnotationPanel.h"
 #include "app/studio/annotations/AnnotationTrack.h"
@@ -6,6 +5,7 @@
 #include "app/studio/window/MainWindow.h"
 #include "core/annotations/AnnotationJson.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QAction>
 #include <QListWidget>
@@ -29,7 +29,7 @@ struct Fixture {
   MainWindow window;
 
   explicit Fixture(const std::string& name)
-      : dir(name), paths(writeTake(dir.path)), window(environmentIn(dir)) {
+      : dir(name), paths(writeTake(dir.path())), window(environmentIn(dir)) {
     window.setQuietErrors(true);
     window.show();
     window.openPaths({QString::fromStdString(paths.bvh.string())});

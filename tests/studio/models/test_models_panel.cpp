@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/models/FingerErrorTrack.h"
 #include "app/studio/models/ModelsPanel.h"
 #include "app/studio/timeline/TimelineView.h"
@@ -7,6 +6,7 @@
 #include "core/motion/BvhReader.h"
 #include "core/motion/FingerDetection.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QLabel>
 #include <QSignalSpy>
@@ -58,7 +58,7 @@ TEST_CASE("the Models dock lists the three demo models", "[models]") {
   CHECK(models.model(1).parameters == 323976);
 
   // A damaged file is refused with a message and not added.
-  const auto broken = dir.path / "broken.twhm";
+  const auto broken = dir.path() / "broken.twhm";
   std::ofstream(broken) << "TWHMODEL not really";
   const auto added = models.addModelFile(broken);
   REQUIRE_FALSE(added);
@@ -123,12 +123,12 @@ TEST_CASE("the demo TCN synthesizes a range, and the second run comes from the c
   CHECK(models.result(1) == result);
   CHECK(models.cachedResults() == 1);
 
-  const auto saved = dir.path / "tcn.bvh";
+  const auto saved = dir.path() / "tcn.bvh";
   REQUIRE(models.saveResult(1, saved));
   const auto reread = twh::readBvh(saved);
   REQUIRE(reread);
   CHECK(reread->motion.frameCount == 360);
-  CHECK_FALSE(models.saveResult(0, dir.path / "lstm.bvh"));
+  CHECK_FALSE(models.saveResult(0, dir.path() / "lstm.bvh"));
 }
 
 TEST_CASE("compare mode shows four labelled panes and the error table has numbers", "[models]") {
@@ -183,8 +183,8 @@ TEST_CASE("switching takes clears the dock's message and shows a take's cached r
   TempDir dir("models-switch");
   twh::DemoTakeOptions options;
   options.seconds = 3.0;
-  std::filesystem::create_directories(dir.path / "other");
-  const auto other = twh::writeDemoTake(dir.path / "other", options);
+  std::filesystem::create_directories(dir.path() / "other");
+  const auto other = twh::writeDemoTake(dir.path() / "other", options);
   REQUIRE(other.ok());
   MainWindow window(environmentIn(dir));
   openDemo(window);
