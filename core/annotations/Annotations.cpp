@@ -1,6 +1,7 @@
 #include "core/annotations/Annotations.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 #include <utility>
 
@@ -18,6 +19,28 @@ std::string quoted(std::string_view text) {
 
 std::string span(const Interval& interval) {
   return "[" + std::to_string(interval.startMs) + ", " + std::to_string(interval.endMs) + ") ms";
+}
+
+/// "mm:ss.mmm" of a time that is not negative, as the studio shows times (core cannot use
+/// the studio's formatter).
+std::string clockTime(std::int64_t ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%02lld:%02lld.%03lld", static_cast<long long>(ms / 60000),
+                static_cast<long long>(ms / 1000 % 60), static_cast<long long>(ms % 1000));
+  return text;
+}
+
+/// "00:01.000-00:02.000".
+std::string clockSpan(const Interval& interval) {
+  return clockTime(interval.startMs) + "-" + clockTime(interval.endMs);
+}
+
+/// An edit's refusal in the words an annotator reads, times as the timeline shows them.
+std::string overlapRefusal(const Tier& tier, const Interval& interval, const Interval& other) {
+  const std::string neighbour =
+      other.label.empty() ? "an unlabelled interval" : quoted(other.label);
+  return "The interval " + clockSpan(interval) + " overlaps " + neighbour + " at " +
+         clockSpan(other) + " on tier " + quoted(tier.name);
 }
 
 std::string checkText(std::string_view text, const char* what) {
@@ -186,9 +209,7 @@ Result<std::size_t> AnnotationDocument::placeFor(std::size_t tierIndex, const In
            interval.startMs < intervals[k].endMs;
   };
   for (std::size_t k : {index == 0 ? SIZE_MAX : index - 1, index, index + 1})
-    if (overlaps(k))
-      return fail(where + "interval " + span(interval) + " overlaps " + span(intervals[k]) +
-                  (intervals[k].label.empty() ? "" : " (" + quoted(intervals[k].label) + ")"));
+    if (overlaps(k)) return fail(overlapRefusal(tier, interval, intervals[k]));
   if (ignore != SIZE_MAX && ignore < index) --index;
   return index;
 }
@@ -198,8 +219,8 @@ Result<std::size_t> AnnotationDocument::addTier(Tier tier, std::size_t index) {
     return fail("a document holds at most " + std::to_string(kMaxTiers) + " tiers");
   std::stable_sort(tier.intervals.begin(), tier.intervals.end(),
                    [](const Interval& a, const Interval& b) { return a.startMs < b.startMs; });
-  if (auto problem = validateTier(tier, "tier " + quoted(tier.name)); !problem.empty())
-    return fail(problem);
+  const std::string where = tier.name.empty() ? "a new tier" : "tier " + quoted(tier.name);
+  if (auto problem = validateTier(tier, where); !problem.empty()) return fail(problem);
   if (findTier(tier.name)) return fail("there is already a tier named " + quoted(tier.name));
   index = std::min(index, tiers_.size());
   tiers_.insert(tiers_.begin() + std::ptrdiff_t(index), std::move(tier));

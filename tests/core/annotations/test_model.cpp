@@ -50,11 +50,18 @@ TEST_CASE("overlapping, inverted, empty and out-of-range intervals are refused w
   const AnnotationDocument before = document;
   auto overlap = document.addInterval(0, {1500, 2500, "hold", ""});
   REQUIRE_FALSE(overlap);
-  CHECK(overlap.error().message ==
-        "tier 'gesture phase': interval [1500, 2500) ms overlaps [1000, 2000) ms ('stroke')");
+  CHECK(overlap.error().message == "The interval 00:01.500-00:02.500 overlaps 'stroke' at "
+                                   "00:01.000-00:02.000 on tier 'gesture phase'");
   auto covering = document.addInterval(0, {400, 3100, "", ""});
   REQUIRE_FALSE(covering);
-  CHECK_THAT(covering.error().message, Catch::Contains("overlaps [0, 500) ms"));
+  CHECK_THAT(covering.error().message,
+             Catch::Contains("overlaps 'rest' at 00:00.000-00:00.500 on tier 'gesture phase'"));
+  auto late = document.addInterval(0, {3'724'100, 3'725'000, "", ""});
+  REQUIRE(late);
+  CHECK(document.addInterval(0, {3'724'500, 3'726'000, "", ""}).error().message ==
+        "The interval 62:04.500-62:06.000 overlaps an unlabelled interval at "
+        "62:04.100-62:05.000 on tier 'gesture phase'");
+  REQUIRE(document.removeInterval(0, *late));
   auto inverted = document.addInterval(0, {2600, 2500, "", ""});
   REQUIRE_FALSE(inverted);
   CHECK(inverted.error().message == "tier 'gesture phase': end 2500 ms is not after start 2600 ms");
