@@ -2,11 +2,13 @@
 # drive them; AUTOMOC only here (project-wide moc slows torch targets:
 # docs/reference/build-stack.md).
 # The annotation session (document, undo commands, sidecar autosave) needs no widgets, so a
-# headless helper process can run the same code.
+# headless helper process can run the same code. Its undo steps name times as the timeline
+# shows them, hence TimeFormat here.
 add_library(twh_annotation_session STATIC
   annotations/AnnotationCommands.cpp
   annotations/AnnotationSession.cpp
   annotations/AnnotationSession.h
+  timeline/TimeFormat.cpp
 )
 set_target_properties(twh_annotation_session PROPERTIES AUTOMOC ON)
 target_include_directories(twh_annotation_session PUBLIC ${PROJECT_SOURCE_DIR})
@@ -32,7 +34,6 @@ add_library(twh_studio STATIC
   take/TakeBrowser.cpp
   take/TakeSummary.cpp
   timeline/FeatureCurveTrack.cpp
-  timeline/TimeFormat.cpp
   timeline/TimelineScale.cpp
   timeline/TakeTracks.cpp
   timeline/TimelineView.cpp

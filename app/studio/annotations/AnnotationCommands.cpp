@@ -1,5 +1,7 @@
 #include "app/studio/annotations/AnnotationCommands.h"
 
+#include "app/studio/timeline/TimeFormat.h"
+
 #include <QObject>
 
 namespace twh::studio {
@@ -10,6 +12,34 @@ constexpr int kReplaceIntervalId = 0x7477'6801;
 
 QString quoted(const std::string& text) {
   return QStringLiteral("'%1'").arg(QString::fromStdString(text));
+}
+
+/// "00:01.500-00:03.000".
+QString span(const Interval& interval) {
+  return QString::fromStdString(formatTime(double(interval.startMs) / 1000.0) + "-" +
+                                formatTime(double(interval.endMs) / 1000.0));
+}
+
+QString intervalName(const Interval& interval) {
+  return interval.label.empty() ? QObject::tr("unlabelled interval")
+                                : QObject::tr("interval %1").arg(quoted(interval.label));
+}
+
+/// The undo history's name for a replacement: a move, a resize or a new label, and to what.
+QString replacementText(const Interval& before, const Interval& after) {
+  const bool sameTexts = before.label == after.label && before.note == after.note;
+  const bool sameBounds = before.startMs == after.startMs && before.endMs == after.endMs;
+  if (sameTexts && before.durationMs() == after.durationMs())
+    return QObject::tr("Move %1 to %2").arg(intervalName(before), span(after));
+  if (sameTexts) return QObject::tr("Resize %1 to %2").arg(intervalName(before), span(after));
+  if (sameBounds && before.note == after.note) {
+    if (before.label.empty())
+      return QObject::tr("Label interval %1 as %2").arg(span(before), quoted(after.label));
+    return QObject::tr("Rename interval %1 to %2")
+        .arg(quoted(before.label),
+             after.label.empty() ? QObject::tr("(no label)") : quoted(after.label));
+  }
+  return QObject::tr("Edit %1 at %2").arg(intervalName(before), span(after));
 }
 
 /// A command whose edit was already done when it was pushed: the stack's first redo()
@@ -71,9 +101,9 @@ class ReplaceInterval : public DoneCommand {
 public:
   ReplaceInterval(AnnotationDocument& document, std::size_t tier, std::size_t indexBefore,
                   Interval before, std::size_t indexAfter, Interval after, int dragId)
-      : DoneCommand(QObject::tr("Edit interval on %1").arg(quoted(document.tier(tier).name))),
-        document_(document), tier_(tier), indexBefore_(indexBefore), before_(std::move(before)),
-        indexAfter_(indexAfter), after_(std::move(after)), dragId_(dragId) {}
+      : DoneCommand(replacementText(before, after)), document_(document), tier_(tier),
+        indexBefore_(indexBefore), before_(std::move(before)), indexAfter_(indexAfter),
+        after_(std::move(after)), dragId_(dragId) {}
 
   int id() const override { return dragId_ >= 0 ? kReplaceIntervalId : -1; }
   bool mergeWith(const QUndoCommand* other) override {
@@ -83,6 +113,9 @@ public:
       return false;
     indexAfter_ = next->indexAfter_;
     after_ = next->after_;
+    // A drag back to where it began leaves nothing to undo: the stack drops the command.
+    setObsolete(indexAfter_ == indexBefore_ && after_ == before_);
+    setText(replacementText(before_, after_));
     return true;
   }
 
@@ -186,6 +219,7 @@ Result<AnnotationCommand> replaceIntervalCommand(AnnotationDocument& document, s
                                                  std::size_t index, Interval interval, int dragId) {
   auto edit = document.replaceInterval(tier, index, interval);
   if (!edit) return edit.error();
+  if (edit->previous == interval) return AnnotationCommand();
   return AnnotationCommand(std::make_unique<ReplaceInterval>(
       document, tier, index, std::move(edit->previous), edit->index, std::move(interval), dragId));
 }
@@ -209,6 +243,7 @@ Result<AnnotationCommand> renameTierCommand(AnnotationDocument& document, std::s
                                             std::string name) {
   auto old = document.renameTier(index, name);
   if (!old) return old.error();
+  if (*old == name) return AnnotationCommand();
   return AnnotationCommand(
       std::make_unique<RenameTier>(document, index, std::move(*old), std::move(name)));
 }

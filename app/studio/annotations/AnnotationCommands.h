@@ -11,7 +11,8 @@ namespace twh::studio {
 /// The undoable edits of an annotation document. Each factory does the edit at once through
 /// the document's checked operations and returns a command whose first redo() does nothing
 /// and whose undo() applies the inverse the document returned; a refused edit returns the
-/// document's Error and leaves it unchanged. The document must outlive the commands.
+/// document's Error and leaves it unchanged, and an edit that changes nothing returns a null
+/// command, so that no undo step claims an edit. The document must outlive the commands.
 using AnnotationCommand = std::unique_ptr<QUndoCommand>;
 
 /// A new interval on tier `tier`.
@@ -20,9 +21,11 @@ Result<AnnotationCommand> addIntervalCommand(AnnotationDocument& document, std::
 /// Removes interval `index` of tier `tier`.
 Result<AnnotationCommand> removeIntervalCommand(AnnotationDocument& document, std::size_t tier,
                                                 std::size_t index);
-/// Replaces interval `index` (new bounds, label or note). Commands with the same non-negative
-/// `dragId` that follow each other on the same interval merge into one undo step, so a whole
-/// edge or body drag undoes at once.
+/// Replaces interval `index` (new bounds, label or note); the step is named for what changed
+/// ("Move interval 'stroke' to 00:01.500-00:03.000", "Rename interval 'hold' to 'stroke'").
+/// Commands with the same non-negative `dragId` that follow each other on the same interval
+/// merge into one undo step, so a whole edge or body drag undoes at once, and a drag that
+/// ends where it began leaves no step.
 Result<AnnotationCommand> replaceIntervalCommand(AnnotationDocument& document, std::size_t tier,
                                                  std::size_t index, Interval interval,
                                                  int dragId = -1);

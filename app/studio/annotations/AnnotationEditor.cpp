@@ -89,9 +89,9 @@ AnnotationEditor::AnnotationEditor(MainWindow& window)
   window.addActions({undo, redo});
   QAction* save = action(tr("&Save Annotations"), QKeySequence::Save, [this] { saveNow(); });
   QAction* in = action(tr("Set &In at Playhead"), QKeySequence(Qt::Key_I),
-                       [this] { session_.setInPoint(playheadMs()); });
+                       [this] { session_.setInPoint(playheadFrameMs()); });
   QAction* out = action(tr("Set &Out at Playhead"), QKeySequence(Qt::Key_O),
-                        [this] { session_.setOutPoint(playheadMs()); });
+                        [this] { session_.setOutPoint(playheadFrameMs()); });
   QAction* commit = action(tr("&Commit Interval"), QKeySequence(Qt::Key_Return),
                            [this] { session_.commitInOut(); });
   commit->setShortcuts({QKeySequence(Qt::Key_Return), QKeySequence(Qt::Key_Enter)});
@@ -146,6 +146,10 @@ std::int64_t AnnotationEditor::playheadMs() const {
   return std::llround(window_.transport().time() * 1000.0);
 }
 
+std::int64_t AnnotationEditor::playheadFrameMs() const {
+  return nearestFrameMs(window_.transport().time(), window_.transport().fps());
+}
+
 void AnnotationEditor::takeOpened() {
   const auto take = window_.take();
   const QString message = session_.open(annotationSidecarPath(take->files.bvh));
@@ -190,8 +194,12 @@ void AnnotationEditor::documentChanged() {
 }
 
 void AnnotationEditor::importAnnotations() {
+  // Annotation files usually sit beside their take: start there, not in the working folder.
+  const auto take = window_.take();
+  const QString folder =
+      take ? QString::fromStdString(take->files.bvh.parent_path().string()) : QString();
   const QString path = QFileDialog::getOpenFileName(
-      &window_, tr("Import annotations"), {},
+      &window_, tr("Import annotations"), folder,
       tr("Annotations (*.eaf *.TextGrid *.textgrid *.json);;All files (*)"));
   if (path.isEmpty()) return;
   auto report = session_.importFrom(path.toStdString());
@@ -212,11 +220,16 @@ void AnnotationEditor::importAnnotations() {
 }
 
 void AnnotationEditor::exportAnnotations() {
+  const auto take = window_.take();
+  // Proposes <take>.eaf beside the take; Qt's dialog swaps the extension for the format picked.
+  const QString proposed =
+      take ? QString::fromStdString(
+                 std::filesystem::path(take->files.bvh).replace_extension(".eaf").string())
+           : QString();
   const QString path =
-      QFileDialog::getSaveFileName(&window_, tr("Export annotations"), {},
+      QFileDialog::getSaveFileName(&window_, tr("Export annotations"), proposed,
                                    tr("ELAN (*.eaf);;Praat TextGrid (*.TextGrid);;CSV (*.csv)"));
   if (path.isEmpty()) return;
-  const auto take = window_.take();
   auto written = session_.exportTo(path.toStdString(), take ? take->files.wav : std::nullopt);
   if (!written)
     QMessageBox::warning(&window_, tr("Export failed"),

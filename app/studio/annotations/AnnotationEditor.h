@@ -16,8 +16,9 @@ class MainWindow;
 
 /// Puts annotation editing into the main window: a tier track on the timeline per tier,
 /// the annotations dock, Edit > Undo/Redo, Ctrl+S, the keyboard entry (I and O set the in
-/// and out points at the playhead, Enter commits, Delete removes the selected interval) and
-/// File > Import/Export Annotations. Opens `<take>.annotations.json` with each take and
+/// and out points at the take's frame nearest the playhead, Enter commits, Delete removes
+/// the selected interval) and File > Import/Export Annotations (starting in the take's
+/// folder, proposing `<take>.eaf`). Opens `<take>.annotations.json` with each take and
 /// saves it on close; refusals and corrupt sidecars go to the status bar.
 class AnnotationEditor : public QObject {
   Q_OBJECT
@@ -44,6 +45,8 @@ private:
   void importAnnotations();
   void exportAnnotations();
   std::int64_t playheadMs() const;
+  /// The playhead on the take's nearest frame, for in and out points.
+  std::int64_t playheadFrameMs() const;
 
   MainWindow& window_;
   AnnotationSession session_;

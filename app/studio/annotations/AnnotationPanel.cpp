@@ -14,9 +14,26 @@
 
 namespace twh::studio {
 
+namespace {
+
+std::string trimmed(const std::string& text) {
+  return QString::fromStdString(text).trimmed().toStdString();
+}
+
+} // namespace
+
 AnnotationPanel::AnnotationPanel(AnnotationSession& session, QWidget* parent)
-    : QWidget(parent), session_(session), tiers_(new QListWidget(this)),
-      rename_(new QPushButton(tr("Rename..."), this)), remove_(new QPushButton(tr("Remove"), this)),
+    : QWidget(parent), session_(session),
+      namePrompt_(
+          [this](const QString& title, const std::string& name) -> std::optional<std::string> {
+            bool ok = false;
+            const QString text = QInputDialog::getText(this, title, tr("Name:"), QLineEdit::Normal,
+                                                       QString::fromStdString(name), &ok);
+            if (!ok) return std::nullopt;
+            return text.toStdString();
+          }),
+      tiers_(new QListWidget(this)), rename_(new QPushButton(tr("Rename..."), this)),
+      remove_(new QPushButton(tr("Remove"), this)),
       history_(new QUndoView(&session.undoStack(), this)) {
   auto* add = new QPushButton(tr("Add Tier"), this);
   auto* templates = new QMenu(add);
@@ -25,7 +42,7 @@ AnnotationPanel::AnnotationPanel(AnnotationSession& session, QWidget* parent)
     templates->addAction(id, this, [this, id] { addTierFromTemplate(id); });
   }
   templates->addSeparator();
-  templates->addAction(tr("Empty Tier"), this, [this] { addTierFromTemplate({}); });
+  templates->addAction(tr("Empty Tier..."), this, &AnnotationPanel::askEmptyTier);
   add->setMenu(templates);
 
   auto* buttons = new QHBoxLayout;
@@ -54,8 +71,7 @@ AnnotationPanel::AnnotationPanel(AnnotationSession& session, QWidget* parent)
 }
 
 void AnnotationPanel::addTierFromTemplate(const QString& id) {
-  Tier tier = id.isEmpty() ? Tier{tr("tier").toStdString(), {}, std::nullopt, {}}
-                           : tierFromTemplate(id.toStdString()).value_or(Tier{});
+  Tier tier = tierFromTemplate(id.toStdString()).value_or(Tier{});
   const std::string base = tier.name;
   for (int n = 2; session_.document().findTier(tier.name); ++n)
     tier.name = base + " " + std::to_string(n);
@@ -63,14 +79,21 @@ void AnnotationPanel::addTierFromTemplate(const QString& id) {
     session_.setCurrentTier(session_.document().tiers().size() - 1);
 }
 
+bool AnnotationPanel::addEmptyTier(const std::string& name) {
+  if (!session_.addTier(Tier{trimmed(name), {}, std::nullopt, {}})) return false;
+  session_.setCurrentTier(session_.document().tiers().size() - 1);
+  return true;
+}
+
+void AnnotationPanel::askEmptyTier() {
+  if (const auto name = namePrompt_(tr("New Tier"), {})) addEmptyTier(*name);
+}
+
 void AnnotationPanel::renameCurrent() {
   const auto tier = session_.currentTier();
   if (!tier) return;
-  bool ok = false;
-  const QString name =
-      QInputDialog::getText(this, tr("Rename Tier"), tr("Name:"), QLineEdit::Normal,
-                            QString::fromStdString(session_.document().tier(*tier).name), &ok);
-  if (ok) session_.renameTier(*tier, name.trimmed().toStdString());
+  if (const auto name = namePrompt_(tr("Rename Tier"), session_.document().tier(*tier).name))
+    session_.renameTier(*tier, trimmed(*name));
 }
 
 void AnnotationPanel::refresh() {

@@ -1,6 +1,9 @@
 #pragma once
 
 #include <QWidget>
+#include <functional>
+#include <optional>
+#include <string>
 
 class QListWidget;
 class QPushButton;
@@ -10,9 +13,14 @@ namespace twh::studio {
 
 class AnnotationSession;
 
+/// Asks for a tier's name: the dialog's title and the name to start from; nullopt when
+/// cancelled.
+using TierNamePrompt =
+    std::function<std::optional<std::string>(const QString& title, const std::string& name)>;
+
 /// The annotations dock: the tiers (current one selected; a click makes a tier current),
-/// buttons to add a tier from a template or empty, rename and remove it, and the undo
-/// history (a click on an entry goes back to it).
+/// buttons to add a tier from a template or an empty one (asking its name), rename and
+/// remove it, and the undo history (a click on an entry goes back to it).
 class AnnotationPanel : public QWidget {
   Q_OBJECT
 
@@ -21,15 +29,22 @@ public:
 
   QListWidget& tierList() { return *tiers_; }
 
-  /// Adds an empty tier from the template with this id ("gesture phase"), or an empty
-  /// tier without vocabulary for an empty id, named uniquely ("gesture phase 2").
+  /// Adds an empty tier from the template with this id ("gesture phase"), named uniquely
+  /// ("gesture phase 2").
   void addTierFromTemplate(const QString& id);
+  /// Adds an empty tier without vocabulary named `name` (trimmed) and makes it current; an
+  /// empty or taken name is refused with the session's message.
+  bool addEmptyTier(const std::string& name);
+  /// Replaces the name dialog of Empty Tier and Rename (tests answer it without a dialog).
+  void setNamePrompt(TierNamePrompt prompt) { namePrompt_ = std::move(prompt); }
 
 private:
   void refresh();
+  void askEmptyTier();
   void renameCurrent();
 
   AnnotationSession& session_;
+  TierNamePrompt namePrompt_;
   QListWidget* tiers_;
   QPushButton* rename_;
   QPushButton* remove_;

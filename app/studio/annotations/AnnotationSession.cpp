@@ -94,7 +94,7 @@ bool AnnotationSession::push(Result<std::unique_ptr<QUndoCommand>> command) {
     emit refused(lastRefusal_);
     return false;
   }
-  undoStack_.push(command->release());
+  if (*command) undoStack_.push(command->release());
   return true;
 }
 

@@ -12,12 +12,20 @@ namespace {
 
 const QColor kTierColors[] = {{0x4f, 0x8f, 0xd8}, {0xd8, 0x7a, 0x4f}, {0x6a, 0xb8, 0x6a},
                               {0xb0, 0x6a, 0xc8}, {0xc8, 0xb0, 0x4a}, {0x4a, 0xb8, 0xb0}};
+/// The label of a selected interval: its fill is a light tier colour, which the timeline's
+/// light grey text cannot be read on.
+const QColor kSelectedLabel{0x14, 0x16, 0x1a};
 
 double secondsOf(std::int64_t ms) {
   return double(ms) / 1000.0;
 }
 
 } // namespace
+
+std::int64_t nearestFrameMs(double seconds, double fps) {
+  const double frame = std::round(std::max(seconds, 0.0) * fps);
+  return std::llround(frame * 1000.0 / fps);
+}
 
 AnnotationTrack::AnnotationTrack(AnnotationSession& session, std::size_t tier, double fps,
                                  LabelPrompt prompt)
@@ -33,11 +41,6 @@ QString AnnotationTrack::title() const {
 
 QString AnnotationTrack::unit() const {
   return QString::fromStdString(tier().participant);
-}
-
-std::int64_t AnnotationTrack::snapToFrame(double seconds) const {
-  const double frame = std::round(std::max(seconds, 0.0) * fps_);
-  return std::llround(frame * 1000.0 / fps_);
 }
 
 void AnnotationTrack::paintScale(QPainter& painter, const QRect& header) const {
@@ -67,7 +70,7 @@ void AnnotationTrack::paint(QPainter& painter, const QRect& area,
     painter.setBrush(isSelected ? color.lighter(120) : color.darker(it->label.empty() ? 180 : 130));
     painter.drawRoundedRect(box, 3, 3);
     if (box.width() > 14) {
-      painter.setPen(timelineColors::kText);
+      painter.setPen(isSelected ? kSelectedLabel : timelineColors::kText);
       const QString label =
           it->label.empty() ? QStringLiteral("?") : QString::fromStdString(it->label);
       painter.drawText(
@@ -97,7 +100,7 @@ bool AnnotationTrack::mousePress(double seconds, double pixelsPerSecond) {
   session_.setCurrentTier(tier_);
   const double grab = kEdgeGrabPixels / pixelsPerSecond;
   const auto& intervals = tier().intervals;
-  pressMs_ = currentMs_ = snapToFrame(seconds);
+  pressMs_ = currentMs_ = nearestFrameMs(seconds, fps_);
   dragId_ = session_.newDragId();
   drag_ = Drag::Create;
   for (std::size_t i = 0; i < intervals.size(); ++i) {
@@ -123,12 +126,11 @@ bool AnnotationTrack::mousePress(double seconds, double pixelsPerSecond) {
   return true;
 }
 
-void AnnotationTrack::mouseDrag(double seconds) {
-  currentMs_ = snapToFrame(seconds);
-  if (drag_ == Drag::None || drag_ == Drag::Create) return;
+Interval AnnotationTrack::draggedInterval() const {
   Interval moved = original_;
   if (drag_ == Drag::Move) {
-    const std::int64_t start = snapToFrame(secondsOf(original_.startMs + currentMs_ - pressMs_));
+    const std::int64_t start =
+        nearestFrameMs(secondsOf(original_.startMs + currentMs_ - pressMs_), fps_);
     moved.startMs = start;
     moved.endMs = start + original_.durationMs();
   } else if (drag_ == Drag::ResizeStart) {
@@ -136,6 +138,15 @@ void AnnotationTrack::mouseDrag(double seconds) {
   } else {
     moved.endMs = currentMs_;
   }
+  return moved;
+}
+
+void AnnotationTrack::mouseDrag(double seconds) {
+  currentMs_ = nearestFrameMs(seconds, fps_);
+  if (drag_ == Drag::None || drag_ == Drag::Create) return;
+  // On the frame it was pressed on, the interval is as it was, even when it is off the
+  // frames (imported): a click is not an edit.
+  Interval moved = currentMs_ == pressMs_ ? original_ : draggedInterval();
   if (moved == tier().intervals.at(index_)) return;
   session_.replaceInterval(tier_, index_, std::move(moved), dragId_);
 }

@@ -15,6 +15,10 @@ class AnnotationSession;
 /// free text otherwise; nullopt when cancelled.
 using LabelPrompt = std::function<std::optional<std::string>(const Tier&, const Interval&)>;
 
+/// Milliseconds of the frame nearest `seconds` (none before 0) of a motion at `fps`: where
+/// every interval edge made in the studio lands, by mouse or by I and O.
+std::int64_t nearestFrameMs(double seconds, double fps);
+
 /// One annotation tier as a timeline row. Dragging on empty space creates an interval,
 /// dragging an edge resizes it and dragging its body moves it, every time snapped to the
 /// motion's frames; a click selects, a double click asks for the label. Each drag is one
@@ -39,13 +43,12 @@ public:
   void mouseRelease(double seconds) override;
   bool mouseDoubleClick(double seconds) override;
 
-  /// Milliseconds of the motion frame nearest `seconds`.
-  std::int64_t snapToFrame(double seconds) const;
-
 private:
   enum class Drag { None, Create, Move, ResizeStart, ResizeEnd };
 
   const Tier& tier() const;
+  /// The interval being moved or resized with the cursor at currentMs_.
+  Interval draggedInterval() const;
 
   AnnotationSession& session_;
   std::size_t tier_;

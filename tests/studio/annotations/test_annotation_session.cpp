@@ -96,6 +96,41 @@ TEST_CASE("a drag's replacements merge into one undo step", "[annotations]") {
   CHECK(session.document() == before);
 }
 
+TEST_CASE("undo steps say what an interval edit did, and edits that change nothing make none",
+          "[annotations]") {
+  coreApp();
+  AnnotationSession session;
+  addGestureTier(session);
+  QUndoStack& stack = session.undoStack();
+  const int base = stack.count();
+  REQUIRE(session.replaceInterval(0, 0, {1500, 2500, "stroke", {}}));
+  CHECK(stack.text(base) == "Move interval 'stroke' to 00:01.500-00:02.500");
+  REQUIRE(session.replaceInterval(0, 0, {1500, 3000, "stroke", {}}));
+  CHECK(stack.text(base + 1) == "Resize interval 'stroke' to 00:01.500-00:03.000");
+  REQUIRE(session.replaceInterval(0, 0, {1500, 3000, "hold", {}}));
+  CHECK(stack.text(base + 2) == "Rename interval 'stroke' to 'hold'");
+  REQUIRE(session.addInterval(0, {64000, 64500, {}, {}}));
+  REQUIRE(session.replaceInterval(0, 1, {64000, 64500, "rest", {}}));
+  CHECK(stack.text(base + 4) == "Label interval 01:04.000-01:04.500 as 'rest'");
+
+  const int steps = stack.count();
+  const AnnotationDocument before = session.document();
+  CHECK(session.replaceInterval(0, 0, {1500, 3000, "hold", {}}));
+  CHECK(session.renameTier(0, "gesture phase"));
+  CHECK(stack.count() == steps);
+
+  // A drag's step is named for where it ended; one that ends where it began leaves none.
+  const int drag = session.newDragId();
+  REQUIRE(session.replaceInterval(0, 0, {1600, 3100, "hold", {}}, drag));
+  REQUIRE(session.replaceInterval(0, 0, {1700, 3200, "hold", {}}, drag));
+  CHECK(stack.text(steps) == "Move interval 'hold' to 00:01.700-00:03.200");
+  REQUIRE(session.replaceInterval(0, 0, {1500, 3000, "hold", {}}, drag));
+  CHECK(stack.count() == steps);
+  CHECK(session.document() == before);
+  stack.undo();
+  CHECK(session.document().tier(0).intervals[1].label.empty());
+}
+
 TEST_CASE("an overlapping edit is refused with a message and changes nothing", "[annotations]") {
   coreApp();
   AnnotationSession session;

@@ -1,4 +1,3 @@
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/annotations/AnnotationEditor.h"
 #include "app/studio/annotations/AnnotationPanel.h"
 #include "app/studio/annotations/AnnotationTrack.h"
@@ -6,13 +5,22 @@
 #include "app/studio/window/MainWindow.h"
 #include "core/annotations/AnnotationJson.h"
 #include "core/takes/DemoTakeGenerator.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QAction>
+#include <QComboBox>
+#include <QFileDialog>
 #include <QListWidget>
 #include <QMouseEvent>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QTest>
+#include <QTimer>
 #include <catch2/catch.hpp>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
 
 using namespace twh::studio;
 using twh::Interval;
@@ -28,19 +36,33 @@ struct Fixture {
   twh::DemoTakePaths paths;
   MainWindow window;
 
-  explicit Fixture(const std::string& name)
-      : dir(name), paths(writeTake(dir.path)), window(environmentIn(dir)) {
+  explicit Fixture(const std::string& name, double fps = 90.0)
+      : dir(name), paths(writeTake(dir.path, fps)), window(environmentIn(dir)) {
     window.setQuietErrors(true);
     window.show();
     window.openPaths({QString::fromStdString(paths.bvh.string())});
     REQUIRE(processUntil([&] { return window.take() && !window.jobs().isRunning(); }));
   }
 
-  static twh::DemoTakePaths writeTake(const std::filesystem::path& dir) {
+  /// A demo take (90 fps); another `fps` rewrites the BVH's frame time, so the same frames
+  /// play at that rate.
+  static twh::DemoTakePaths writeTake(const std::filesystem::path& dir, double fps) {
     twh::DemoTakeOptions options;
     options.seconds = 6.0;
     auto paths = twh::writeDemoTake(dir, options);
     REQUIRE(paths.ok());
+    if (fps != 90.0) {
+      std::ifstream in(paths->bvh);
+      std::stringstream text;
+      text << in.rdbuf();
+      std::string bvh = text.str();
+      const std::size_t line = bvh.find("Frame Time:");
+      REQUIRE(line != std::string::npos);
+      std::ostringstream frameTime;
+      frameTime << std::setprecision(9) << "Frame Time: " << 1.0 / fps;
+      bvh.replace(line, bvh.find('\n', line) - line, frameTime.str());
+      std::ofstream(paths->bvh) << bvh;
+    }
     return *paths;
   }
 
@@ -72,6 +94,10 @@ struct Fixture {
       send(QEvent::MouseMove, at(row, from + (to - from) * step / 8.0), Qt::LeftButton);
     send(QEvent::MouseButtonRelease, at(row, to), Qt::NoButton);
   }
+  void click(std::size_t row, double seconds) {
+    send(QEvent::MouseButtonPress, at(row, seconds), Qt::LeftButton);
+    send(QEvent::MouseButtonRelease, at(row, seconds), Qt::NoButton);
+  }
   void doubleClick(std::size_t row, double seconds) {
     send(QEvent::MouseButtonPress, at(row, seconds), Qt::LeftButton);
     send(QEvent::MouseButtonRelease, at(row, seconds), Qt::NoButton);
@@ -87,7 +113,47 @@ struct Fixture {
   const std::vector<Interval>& intervals(std::size_t tier = 0) {
     return session().document().tier(tier).intervals;
   }
+  /// Sets the in and out points with I and O at these playhead times and commits with Enter.
+  void keyInterval(double in, double out) {
+    window.activateWindow();
+    REQUIRE(QTest::qWaitForWindowActive(&window));
+    window.transport().seek(in);
+    QTest::keyClick(&window, Qt::Key_I);
+    window.transport().seek(out);
+    QTest::keyClick(&window, Qt::Key_O);
+    QTest::keyClick(&window, Qt::Key_Return);
+  }
+  /// Runs `inspect` on the file dialog that `open` shows, then closes the dialog.
+  void withFileDialog(QAction& open, const std::function<void(QFileDialog&)>& inspect) {
+    bool seen = false;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+      auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+      if (!dialog || seen) return;
+      seen = true;
+      inspect(*dialog);
+      dialog->reject();
+    });
+    poll.start(20);
+    open.trigger();
+    CHECK(seen);
+  }
 };
+
+/// WCAG's relative luminance of an sRGB colour.
+double luminance(QColor color) {
+  auto linear = [](double c) {
+    return c <= 0.03928 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * linear(color.redF()) + 0.7152 * linear(color.greenF()) +
+         0.0722 * linear(color.blueF());
+}
+
+/// WCAG's contrast ratio (1 to 21; 4.5 is the minimum for normal text).
+double contrast(QColor a, QColor b) {
+  const double la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
 
 } // namespace
 
@@ -199,13 +265,7 @@ TEST_CASE("double-click labels from the vocabulary, Delete removes, I/O/Enter co
   CHECK(f.intervals()[0].label == "stroke");
   CHECK(offered.size() == 5);
 
-  f.window.activateWindow();
-  REQUIRE(QTest::qWaitForWindowActive(&f.window));
-  f.window.transport().seek(4.2);
-  QTest::keyClick(&f.window, Qt::Key_I);
-  f.window.transport().seek(4.8);
-  QTest::keyClick(&f.window, Qt::Key_O);
-  QTest::keyClick(&f.window, Qt::Key_Return);
+  f.keyInterval(4.2, 4.8);
   REQUIRE(f.intervals().size() == 2);
   CHECK(f.intervals()[1] == Interval{4200, 4800, {}, {}});
 
@@ -223,4 +283,140 @@ TEST_CASE("double-click labels from the vocabulary, Delete removes, I/O/Enter co
   auto saved = twh::readAnnotationsJson(f.session().sidecar());
   REQUIRE(saved.ok());
   CHECK(*saved == f.session().document());
+}
+
+TEST_CASE("I/O/Enter intervals land on the take's frames, at its own frame rate",
+          "[annotations][window]") {
+  test::studioApp();
+  for (const auto& [fps, expected] : {std::pair{90.0, Interval{1256, 2344, {}, {}}},
+                                      std::pair{30.0, Interval{1267, 2333, {}, {}}}}) {
+    Fixture f("ann-io-frames-" + std::to_string(int(fps)), fps);
+    REQUIRE(f.window.transport().fps() == Approx(fps));
+    f.window.annotations().panel().addTierFromTemplate("gesture phase");
+    f.keyInterval(1.26, 2.345); // between frames at either rate
+    REQUIRE(f.intervals().size() == 1);
+    CHECK(f.intervals()[0] == expected);
+  }
+}
+
+TEST_CASE("a click on an interval, even one off the frames, never edits it or adds an undo step",
+          "[annotations][window]") {
+  test::studioApp();
+  Fixture f("ann-click");
+  f.window.annotations().panel().addTierFromTemplate("gesture phase");
+  const std::size_t row = f.rowOf("gesture phase");
+  const Interval imported{1234, 2345, {}, {}}; // as another tool wrote it
+  REQUIRE(f.session().addInterval(0, imported));
+  const int steps = f.session().undoStack().count();
+  for (double where : {1.8, 1.234, 2.345}) { // the body, the start edge, the end edge
+    f.click(row, where);
+    CHECK(f.session().selectedInterval() == 0u);
+    CHECK(f.intervals()[0] == imported);
+    CHECK(f.session().undoStack().count() == steps);
+  }
+  // A drag that comes back to where it was pressed is not an edit either.
+  f.send(QEvent::MouseButtonPress, f.at(row, 1.8), Qt::LeftButton);
+  f.send(QEvent::MouseMove, f.at(row, 2.4), Qt::LeftButton);
+  f.send(QEvent::MouseMove, f.at(row, 1.8), Qt::LeftButton);
+  f.send(QEvent::MouseButtonRelease, f.at(row, 1.8), Qt::NoButton);
+  CHECK(f.intervals()[0] == imported);
+  CHECK(f.session().undoStack().count() == steps);
+}
+
+TEST_CASE("selected interval labels are painted with a readable contrast on every tier colour",
+          "[annotations][window]") {
+  test::studioApp();
+  Fixture f("ann-contrast");
+  f.window.annotations().setLabelPrompt(
+      [](const twh::Tier&, const Interval&) -> std::optional<std::string> { return "stroke"; });
+  for (int tier = 0; tier < 6; ++tier) { // the track cycles through six colours
+    f.window.annotations().panel().addTierFromTemplate("gesture phase");
+    const QString name = tier == 0 ? QStringLiteral("gesture phase")
+                                   : QStringLiteral("gesture phase %1").arg(tier + 1);
+    const std::size_t row = f.rowOf(name);
+    f.timeline().ensureTrackVisible(row);
+    f.drag(row, 1.0, 3.0);
+    f.doubleClick(row, 2.0);
+    REQUIRE(f.session().selectedInterval() == 0u);
+    REQUIRE(f.session().currentTier() == std::size_t(tier));
+    f.timeline().repaint();
+    const QImage image = f.timeline().grab().toImage();
+    const QRect rect = f.timeline().trackRect(row);
+    const QRect box(int(f.timeline().widgetXOf(1.0)) + 4, rect.top() + 6,
+                    int(f.timeline().widgetXOf(3.0) - f.timeline().widgetXOf(1.0)) - 8,
+                    rect.height() - 12);
+    std::map<QRgb, int> counts;
+    for (int y = box.top(); y <= box.bottom(); ++y)
+      for (int x = box.left(); x <= box.right(); ++x)
+        ++counts[image.pixel(x, y)];
+    const QColor fill = std::max_element(counts.begin(), counts.end(), [](auto& a, auto& b) {
+                          return a.second < b.second;
+                        })->first;
+    double best = 1.0;
+    for (const auto& [rgb, count] : counts)
+      best = std::max(best, contrast(QColor(rgb), fill));
+    INFO("tier " << tier << ", fill " << fill.name().toStdString());
+    CHECK(best >= 4.5);
+  }
+}
+
+TEST_CASE("Empty Tier asks for the name and refuses an empty or taken one with a message",
+          "[annotations][window]") {
+  test::studioApp();
+  Fixture f("ann-empty-tier");
+  std::vector<std::optional<std::string>> answers{"  beats ", "beats", "   ", std::nullopt,
+                                                  "beats of B"};
+  std::vector<QString> titles;
+  AnnotationPanel& panel = f.window.annotations().panel();
+  panel.setNamePrompt([&](const QString& title, const std::string&) {
+    titles.push_back(title);
+    auto answer = answers.front();
+    answers.erase(answers.begin());
+    return answer;
+  });
+  QAction* emptyTier = nullptr;
+  for (QAction* a : panel.findChildren<QAction*>())
+    if (a->text().startsWith("Empty Tier")) emptyTier = a;
+  REQUIRE(emptyTier);
+
+  emptyTier->trigger();
+  REQUIRE(f.session().document().tiers().size() == 1);
+  CHECK(f.session().document().tier(0).name == "beats");
+  CHECK(f.session().currentTier() == 0u);
+  CHECK(titles.back() == "New Tier");
+  emptyTier->trigger();
+  CHECK(f.window.statusBar()->currentMessage() == "there is already a tier named 'beats'");
+  emptyTier->trigger();
+  CHECK(f.window.statusBar()->currentMessage() == "a new tier: the tier name is empty");
+  emptyTier->trigger(); // cancelled
+  CHECK(f.session().document().tiers().size() == 1);
+  CHECK(titles.size() == 4);
+
+  for (QPushButton* button : panel.findChildren<QPushButton*>())
+    if (button->text() == "Rename...") button->click();
+  CHECK(titles.back() == "Rename Tier");
+  CHECK(f.session().document().tier(0).name == "beats of B");
+}
+
+TEST_CASE("annotation file dialogs start in the take's folder; export proposes <take>.eaf",
+          "[annotations][window]") {
+  QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
+  test::studioApp();
+  Fixture f("ann-dialogs");
+  const QString folder = QString::fromStdString(f.paths.bvh.parent_path().string());
+  const QString stem = QString::fromStdString(f.paths.bvh.stem().string());
+  REQUIRE(QDir::currentPath() != folder);
+
+  f.withFileDialog(f.action("Import Annotations"), [&](QFileDialog& dialog) {
+    CHECK(dialog.directory().absolutePath() == folder);
+  });
+  f.withFileDialog(f.action("Export Annotations"), [&](QFileDialog& dialog) {
+    CHECK(dialog.directory().absolutePath() == folder);
+    REQUIRE(dialog.selectedFiles().size() == 1);
+    CHECK(dialog.selectedFiles()[0] == folder + "/" + stem + ".eaf");
+    auto* formats = dialog.findChild<QComboBox*>("fileTypeCombo");
+    REQUIRE(formats);
+    QTest::keyClick(formats, Qt::Key_Down); // Praat TextGrid
+    CHECK(dialog.selectedFiles().value(0) == folder + "/" + stem + ".TextGrid");
+  });
 }
