@@ -398,7 +398,7 @@ TEST_CASE("Empty Tier asks for the name and refuses an empty or taken one with a
   CHECK(f.session().document().tier(0).name == "beats of B");
 }
 
-TEST_CASE("annotation file dialogs start in the take's folder; export proposes <take>.eaf",
+TEST_CASE("annotation file dialogs start in the take's folder and export proposes <take>.eaf",
           "[annotations][window]") {
   QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   test::studioApp();
