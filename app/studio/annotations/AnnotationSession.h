@@ -14,9 +14,9 @@ namespace twh::studio {
 
 /// The annotations of the open take: the document, its undo stack and its sidecar
 /// `<take>.annotations.json`. Every edit goes through one method here, becomes one command
-/// on the stack (or is refused with a message, changing nothing), and is written to the
-/// sidecar at most `autosaveDelayMs` after it happened, atomically, so a crash loses at most
-/// that much. Needs no display: a QCoreApplication event loop drives the autosave.
+/// on the stack (none when it changes nothing, or it is refused with a message, changing
+/// nothing), and is written to the sidecar at most `autosaveDelayMs` after it happened,
+/// atomically, so a crash loses at most that much. Needs no display: a QCoreApplication event loop drives the autosave.
 class AnnotationSession : public QObject {
   Q_OBJECT
 
@@ -40,8 +40,9 @@ public:
   const AnnotationDocument& document() const { return document_; }
   QUndoStack& undoStack() { return undoStack_; }
 
-  /// Edits, each one undo step; false (with the reason in lastRefusal() and refused()) when
-  /// the document refuses it. `dragId` >= 0 merges consecutive replacements into one step.
+  /// Edits, each one undo step (none for an edit that changes nothing); false (with the
+  /// reason in lastRefusal() and refused()) when the document refuses it. `dragId` >= 0 merges
+  /// consecutive replacements into one step.
   bool addInterval(std::size_t tier, Interval interval);
   bool removeInterval(std::size_t tier, std::size_t index);
   bool replaceInterval(std::size_t tier, std::size_t index, Interval interval, int dragId = -1);
