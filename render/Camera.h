@@ -44,8 +44,8 @@ struct Camera {
 struct CameraAdjustment {
   float yaw = 0.0f;
   float pitch = 0.0f;
-  float zoom = 1.0f;   ///< distance divided by this
-  float right = 0.0f;  ///< pan, in fractions of the visible height
+  float zoom = 1.0f;  ///< distance divided by this
+  float right = 0.0f; ///< pan, in fractions of the visible height
   float up = 0.0f;
 
   bool moved() const { return *this != CameraAdjustment{}; }

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <glm/matrix.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 #include <utility>
 
@@ -89,8 +89,8 @@ glm::vec3 bindPalmNormal(const HandLandmarks& hand, const std::vector<glm::vec3>
   const glm::vec3 along = knuckles / float(std::max<std::size_t>(1, hand.fingers.size()));
   // From the first finger after the thumb to the last: across the palm.
   const std::size_t first = hand.fingers.size() >= 3 ? 1 : 0;
-  const glm::vec3 across =
-      bind[std::size_t(hand.fingers.back().front())] - bind[std::size_t(hand.fingers[first].front())];
+  const glm::vec3 across = bind[std::size_t(hand.fingers.back().front())] -
+                           bind[std::size_t(hand.fingers[first].front())];
   glm::vec3 normal = glm::cross(across, along);
   if (glm::length(normal) < 1e-6f) return -frame.up;
   normal = glm::normalize(normal);
@@ -117,7 +117,8 @@ void fitPoints(Camera& camera, const std::vector<glm::vec3>& points, float aspec
   camera.target += glm::transpose(toView) * glm::vec3(middle.x, middle.y, 0.0f);
   const glm::vec2 half = 0.5f * glm::vec2(high - low);
   // The nearest points are the depth's half nearer than the middle: they must fit too.
-  camera.distance = fitDistance(half, camera.fovY, aspect, 1.0f / kHandFill) + 0.5f * (high.z - low.z);
+  camera.distance =
+      fitDistance(half, camera.fovY, aspect, 1.0f / kHandFill) + 0.5f * (high.z - low.z);
 }
 
 Camera handCamera(const SceneCharacter& character, std::size_t side, float aspect,
@@ -229,7 +230,8 @@ std::vector<FrameView> presetViews(CameraPreset preset, const Scene& scene, cons
   };
   if (preset != CameraPreset::Hands) {
     const float aspect = float(pane.width) / float(std::max(pane.height, 1));
-    return {{pane, presetCamera(preset, scene, aspect, options), labelled(cameraPresetName(preset))}};
+    return {
+        {pane, presetCamera(preset, scene, aspect, options), labelled(cameraPresetName(preset))}};
   }
   std::vector<FrameView> views;
   const std::vector<Pane> halves = layoutPanes(Layout::SideBySide, pane.width, pane.height);
@@ -241,7 +243,8 @@ std::vector<FrameView> presetViews(CameraPreset preset, const Scene& scene, cons
     const std::string label = !prefix.empty() ? (i == 0 ? prefix : std::string())
                               : i == 0        ? "right hand"
                                               : "left hand";
-    views.push_back({area, presetCamera(hand, scene, float(area.width) / float(area.height), options),
+    views.push_back({area,
+                     presetCamera(hand, scene, float(area.width) / float(area.height), options),
                      label, 0, prefix.empty() || i == 0});
   }
   return views;

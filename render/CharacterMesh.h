@@ -78,12 +78,13 @@ public:
 
   /// Builds the meshes of a skeleton with these roles standing on `floor` (groundHeight of
   /// its take); refuses an empty skeleton or one with more than kMaxBones joints.
-  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton, const SkeletonRoles& roles,
-                                                            double floor);
+  static Result<std::shared_ptr<const CharacterMesh>>
+  build(const Skeleton& skeleton, const SkeletonRoles& roles, double floor);
   /// The same with an imported model's body instead of the generated one (the skeleton
   /// view and the floor's shadow still come from the generated shapes); refuses a body
   /// whose modelToBind does not have one map per joint or whose vertices name no joint.
-  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton, const SkeletonRoles& roles,
+  static Result<std::shared_ptr<const CharacterMesh>> build(const Skeleton& skeleton,
+                                                            const SkeletonRoles& roles,
                                                             double floor, const ImportedBody& body);
 
   /// How finely the body is tessellated: Coarse has half the vertices around each piece of

@@ -166,8 +166,9 @@ int jointOfNode(const aiNode* node, const ModelBones& bones, const std::vector<i
 
 /// For each skeleton joint, the map from the model's space to the skeleton's bind pose
 /// (see importCharacter's retargeting).
-std::vector<glm::dmat4> retarget(const Skeleton& skeleton, const SkeletonRoles& roles, const ModelBones& bones,
-                                 const std::vector<int>& boneOfJoint, int root) {
+std::vector<glm::dmat4> retarget(const Skeleton& skeleton, const SkeletonRoles& roles,
+                                 const ModelBones& bones, const std::vector<int>& boneOfJoint,
+                                 int root) {
   const BindPositions bind = bindPositions(skeleton);
   const BodyFrame frame = bodyFrame(skeleton, roles, bind, 0.0);
   const std::vector<BodyPart> parts = bodyParts(skeleton, roles);
@@ -289,7 +290,8 @@ std::string jointNameKey(std::string_view name) {
 
 Result<std::shared_ptr<const CharacterMesh>> importCharacter(const std::filesystem::path& file,
                                                              const Skeleton& skeleton,
-                                                             const SkeletonRoles& roles, double floor) {
+                                                             const SkeletonRoles& roles,
+                                                             double floor) {
   const std::string where = file.string();
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(where, kImportSteps);

@@ -29,6 +29,7 @@ std::string jointNameKey(std::string_view name);
 /// without a skinned mesh. The character stands on `floor` (groundHeight of its take).
 Result<std::shared_ptr<const CharacterMesh>> importCharacter(const std::filesystem::path& file,
                                                              const Skeleton& skeleton,
-                                                             const SkeletonRoles& roles, double floor);
+                                                             const SkeletonRoles& roles,
+                                                             double floor);
 
 } // namespace twh::render

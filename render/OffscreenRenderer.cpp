@@ -99,8 +99,7 @@ Result<Done> OffscreenRenderer::ensureFramebuffers(Targets& targets, int width, 
 namespace {
 
 bool overlap(const Pane& a, const Pane& b) {
-  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
-         b.y < a.y + a.height;
+  return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 }
 
 } // namespace
@@ -163,8 +162,9 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes,
                        std::to_string(scenes.size())};
     if (a.x < 0 || a.y < 0 || a.width < 1 || a.height < 1 || a.x + a.width > width ||
         a.y + a.height > height)
-      return Error{"", 0, "a view's area lies outside the " + std::to_string(width) + "x" +
-                              std::to_string(height) + " image"};
+      return Error{"", 0,
+                   "a view's area lies outside the " + std::to_string(width) + "x" +
+                       std::to_string(height) + " image"};
   }
   if (!context_->makeCurrent(surface_.get()))
     return Error{"", 0, "could not make the OpenGL context current"};
@@ -194,7 +194,8 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes,
     passOf.push_back(pass);
     if (passes.size() <= pass) passes.resize(pass + 1);
     const Scene& scene = scenes[views[i].scene];
-    passes[pass].push_back({&scene, views[i].camera,
+    passes[pass].push_back({&scene,
+                            views[i].camera,
                             {pane.x, height - pane.y - pane.height, pane.width, pane.height}});
     if (fxaa_)
       drawn.smooth.push_back(FxaaPass::characterRegion(scene, views[i].camera, pane, height));

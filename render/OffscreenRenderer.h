@@ -50,8 +50,8 @@ public:
   /// The same with views placed freely: each draws its scene (an index into `scenes`)
   /// through its camera into its area, which must lie within the image; a view over an
   /// earlier one (an inset) covers it.
-  Result<QImage> render(std::span<const Scene> scenes, std::span<const FrameView> views,
-                        int width, int height);
+  Result<QImage> render(std::span<const Scene> scenes, std::span<const FrameView> views, int width,
+                        int height);
 
   /// render() in two halves, so that a sequence of frames overlaps: submit() issues a
   /// frame's drawing into a framebuffer of its own and returns while Mesa's threads
@@ -60,8 +60,8 @@ public:
   /// be submitted and not yet collected; render() needs none in flight.
   Result<Done> submit(std::span<const Scene> scenes, Layout layout,
                       std::span<const SceneView> views, int width, int height);
-  Result<Done> submit(std::span<const Scene> scenes, std::span<const FrameView> views,
-                      int width, int height);
+  Result<Done> submit(std::span<const Scene> scenes, std::span<const FrameView> views, int width,
+                      int height);
   Result<QImage> collect();
   std::size_t inFlight() const { return submitted_.size(); }
   /// Forgets the frames in flight (after a failure or a cancel part way).

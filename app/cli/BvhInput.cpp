@@ -10,7 +10,8 @@ std::optional<BvhFile> loadBvhOrReport(const std::string& path) {
     std::cerr << "twh: " << file.error().text() << "\n";
     return std::nullopt;
   }
-  for (const std::string& warning : file->warnings) std::cerr << "twh: warning: " << warning << "\n";
+  for (const std::string& warning : file->warnings)
+    std::cerr << "twh: warning: " << warning << "\n";
   return std::move(file.value());
 }
 

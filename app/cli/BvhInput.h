@@ -1,10 +1,10 @@
 #pragma once
 
-#include <optional>
-#include <string>
-
 #include "core/motion/BvhReader.h"
 #include "core/motion/JointRoles.h"
+
+#include <optional>
+#include <string>
 
 namespace twh::cli {
 

@@ -16,8 +16,10 @@ std::string shortest(double value) {
 
 } // namespace
 
-CommandLine::CommandLine(std::string usage, std::string description, std::vector<OptionSpec> options)
-    : usage_(std::move(usage)), description_(std::move(description)), options_(std::move(options)) {}
+CommandLine::CommandLine(std::string usage, std::string description,
+                         std::vector<OptionSpec> options)
+    : usage_(std::move(usage)), description_(std::move(description)), options_(std::move(options)) {
+}
 
 const OptionSpec* CommandLine::find(const std::string& name) const {
   for (const OptionSpec& spec : options_)
@@ -80,8 +82,8 @@ std::optional<double> CommandLine::number(const std::string& name, double min, d
   const char* end = text->data() + text->size();
   auto [ptr, ec] = std::from_chars(text->data(), end, parsed);
   if (ec != std::errc() || ptr != end || !std::isfinite(parsed) || parsed < min || parsed > max) {
-    error = "--" + name + " expects a number from " + shortest(min) + " to " + shortest(max) + ", got '" +
-            *text + "'";
+    error = "--" + name + " expects a number from " + shortest(min) + " to " + shortest(max) +
+            ", got '" + *text + "'";
     return std::nullopt;
   }
   return parsed;
@@ -107,8 +109,10 @@ std::string CommandLine::helpText() const {
   if (!options_.empty()) out += "\noptions:\n";
   for (const OptionSpec& spec : options_) {
     std::string left = "  --" + spec.name + (spec.valueName.empty() ? "" : " " + spec.valueName);
-    if (left.size() < 24) left.resize(24, ' ');
-    else left += "  ";
+    if (left.size() < 24)
+      left.resize(24, ' ');
+    else
+      left += "  ";
     out += left + spec.help + "\n";
   }
   out += "  --help                show this help\n";

@@ -10,8 +10,8 @@ namespace twh::cli {
 
 /// One option of a subcommand: a flag when valueName is empty, else it takes a value.
 struct OptionSpec {
-  std::string name;       ///< without the leading "--"
-  std::string valueName;  ///< shown in help, e.g. "FILE"
+  std::string name;      ///< without the leading "--"
+  std::string valueName; ///< shown in help, e.g. "FILE"
   std::string help;
   bool repeatable = false;
 };
@@ -35,10 +35,11 @@ public:
 
   /// Parses an option's value as a number within [min, max]; nullopt plus a message in
   /// `error` when it is not one.
-  std::optional<double> number(const std::string& name, double min, double max, std::string& error) const;
+  std::optional<double> number(const std::string& name, double min, double max,
+                               std::string& error) const;
   /// The same for whole numbers (frame indices, counts, seeds).
-  std::optional<std::uint64_t> wholeNumber(const std::string& name, std::uint64_t min, std::uint64_t max,
-                                           std::string& error) const;
+  std::optional<std::uint64_t> wholeNumber(const std::string& name, std::uint64_t min,
+                                           std::uint64_t max, std::string& error) const;
 
 private:
   const OptionSpec* find(const std::string& name) const;

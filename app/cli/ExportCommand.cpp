@@ -131,7 +131,9 @@ CommandLine exportCommandLine() {
         "also burn in each annotation tier's current label (from the take's sidecar "
         "<take>.annotations.json)"},
        {"no-floor", "", "leave out the floor and its shadow"},
-       {"roles", "FILE", "roles file for the take's skeleton (see twh skeleton); default FILE.bvh.roles.json if there"},
+       {"roles", "FILE",
+        "roles file for the take's skeleton (see twh skeleton); default FILE.bvh.roles.json if "
+        "there"},
        {"character", "FILE",
         "a skinned character model (glTF, FBX, COLLADA...) drawn instead of the generated body, "
         "bound to the take's joints by name"},
@@ -153,7 +155,8 @@ std::variant<exporter::ExportSettings, std::string> parseExportSettings(const Co
   settings.handsInset = cmd.has("hands-inset");
   settings.referenceGhost = !cmd.has("no-reference-ghost");
   const auto codec = exporter::parseVideoCodec(cmd.value("codec").value_or("h264"));
-  if (!codec) return std::string("--codec expects h264 or mpeg4, not '" + *cmd.value("codec") + "'");
+  if (!codec)
+    return std::string("--codec expects h264 or mpeg4, not '" + *cmd.value("codec") + "'");
   settings.codec = *codec;
   if (auto size = cmd.value("size"))
     if (auto error = parseSize(*size, settings)) return *error;

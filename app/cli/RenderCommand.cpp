@@ -84,7 +84,9 @@ CommandLine renderCommandLine() {
         "as translucent ghost hands; repeatable",
         true},
        {"no-floor", "", "leave out the floor and its shadow"},
-       {"roles", "FILE", "roles file for the first take's skeleton (see twh skeleton); default FILE.bvh.roles.json if there"},
+       {"roles", "FILE",
+        "roles file for the first take's skeleton (see twh skeleton); default FILE.bvh.roles.json "
+        "if there"},
        {"character", "FILE",
         "a skinned character model (glTF, FBX, COLLADA...) drawn instead of the generated body, "
         "bound to the skeleton's joints by name (first --bvh)"},
@@ -126,8 +128,7 @@ std::variant<RenderOptions, std::string> parseRenderOptions(const CommandLine& c
   o.layout = *layout;
   const auto preset = render::parseCameraPreset(cmd.value("camera").value_or("front"));
   if (!preset)
-    return std::string(
-        "--camera expects front, side, top, hands, left-hand, right-hand or follow");
+    return std::string("--camera expects front, side, top, hands, left-hand, right-hand or follow");
   o.camera = *preset;
   o.cameraOptions.stabilised = cmd.has("stabilise");
   if (cmd.has("target") && !(o.target = parseNumbers(*cmd.value("target"), 3, ',')))
@@ -176,12 +177,14 @@ std::optional<render::Scene> buildScene(const RenderOptions& o, const std::vecto
   scene.mode = o.mode;
   scene.floor = o.floor;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    const auto roles = loadRolesOrReport(files[i].motion.skeleton, o.bvhs[i], i == 0 ? o.roles : "");
+    const auto roles =
+        loadRolesOrReport(files[i].motion.skeleton, o.bvhs[i], i == 0 ? o.roles : "");
     if (!roles) return std::nullopt;
     const double floor = groundHeight(files[i].motion, *roles);
     const bool imported = i == 0 && !o.character.empty();
-    auto mesh = imported ? render::importCharacter(o.character, files[i].motion.skeleton, *roles, floor)
-                         : render::CharacterMesh::build(files[i].motion.skeleton, *roles, floor);
+    auto mesh = imported
+                    ? render::importCharacter(o.character, files[i].motion.skeleton, *roles, floor)
+                    : render::CharacterMesh::build(files[i].motion.skeleton, *roles, floor);
     if (!mesh) {
       failUsage(imported ? mesh.error().text() : o.bvhs[i] + ": " + mesh.error().message);
       return std::nullopt;
@@ -236,7 +239,8 @@ std::vector<render::FrameView> renderViews(const RenderOptions& o, const render:
   }
   render::Camera& camera = views.front().camera;
   if (o.target) camera.target = {(*o.target)[0], (*o.target)[1], (*o.target)[2]};
-  if (o.orbit) camera.yaw = (*o.orbit)[0], camera.pitch = (*o.orbit)[1], camera.distance = (*o.orbit)[2];
+  if (o.orbit)
+    camera.yaw = (*o.orbit)[0], camera.pitch = (*o.orbit)[1], camera.distance = (*o.orbit)[2];
   if (o.fov) camera.fovY = float(*o.fov);
   if (o.roll) camera.roll = float(*o.roll);
   return views;

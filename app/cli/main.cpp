@@ -1,25 +1,37 @@
+#include "app/cli/Commands.h"
+
 #include <array>
 #include <cstring>
 #include <iostream>
 
-#include "app/cli/Commands.h"
-
 namespace {
 
 constexpr std::array kCommands = {
-    twh::cli::Command{"info", "summary of a BVH file (joints, frames, fps, fingers)", twh::cli::runInfo},
-    twh::cli::Command{"skeleton", "what each joint is (role, side, finger) and where the body stands", twh::cli::runSkeleton},
+    twh::cli::Command{"info", "summary of a BVH file (joints, frames, fps, fingers)",
+                      twh::cli::runInfo},
+    twh::cli::Command{"skeleton",
+                      "what each joint is (role, side, finger) and where the body stands",
+                      twh::cli::runSkeleton},
     twh::cli::Command{"pose", "world position of every joint at one frame", twh::cli::runPose},
-    twh::cli::Command{"scan", "pair the BVH and WAV files of the takes in a folder", twh::cli::runScan},
-    twh::cli::Command{"features", "GeMAPS loudness and alpha ratio of an audio file as CSV", twh::cli::runFeatures},
-    twh::cli::Command{"annotations", "convert annotation tiers (json, ELAN, Praat, csv); stats", twh::cli::runAnnotations},
-    twh::cli::Command{"render", "draw one frame of a take to a PNG (OpenGL, offscreen)", twh::cli::runRender},
-    twh::cli::Command{"export", "render a take or a stretch of it to MP4 with audio, or PNGs", twh::cli::runExport},
+    twh::cli::Command{"scan", "pair the BVH and WAV files of the takes in a folder",
+                      twh::cli::runScan},
+    twh::cli::Command{"features", "GeMAPS loudness and alpha ratio of an audio file as CSV",
+                      twh::cli::runFeatures},
+    twh::cli::Command{"annotations", "convert annotation tiers (json, ELAN, Praat, csv); stats",
+                      twh::cli::runAnnotations},
+    twh::cli::Command{"render", "draw one frame of a take to a PNG (OpenGL, offscreen)",
+                      twh::cli::runRender},
+    twh::cli::Command{"export", "render a take or a stretch of it to MP4 with audio, or PNGs",
+                      twh::cli::runExport},
     twh::cli::Command{"demo", "write synthetic TWH-shaped demo takes", twh::cli::runDemo},
-    twh::cli::Command{"train", "train a finger-synthesis model (runs twh-ml)", twh::cli::runTrainForward},
-    twh::cli::Command{"model", "describe a model file or preset (runs twh-ml)", twh::cli::runModelForward},
-    twh::cli::Command{"synth", "synthesize a take's fingers with a model (runs twh-ml)", twh::cli::runSynthForward},
-    twh::cli::Command{"eval", "compare models and baselines with captured fingers (runs twh-ml)", twh::cli::runEvalForward},
+    twh::cli::Command{"train", "train a finger-synthesis model (runs twh-ml)",
+                      twh::cli::runTrainForward},
+    twh::cli::Command{"model", "describe a model file or preset (runs twh-ml)",
+                      twh::cli::runModelForward},
+    twh::cli::Command{"synth", "synthesize a take's fingers with a model (runs twh-ml)",
+                      twh::cli::runSynthForward},
+    twh::cli::Command{"eval", "compare models and baselines with captured fingers (runs twh-ml)",
+                      twh::cli::runEvalForward},
     twh::cli::Command{"bench", "measure parsing and processing speed", twh::cli::runBench},
 };
 
@@ -40,7 +52,8 @@ int main(int argc, char** argv) {
     printHelp();
     return 2;
   }
-  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+  if (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+      !std::strcmp(argv[1], "help")) {
     printHelp();
     return 0;
   }

@@ -105,8 +105,7 @@ Result<ExportSummary> exportClip(const ExportInput& input, const ExportSettings&
     }
     const auto frameStart = Clock::now();
     clip->frame(i, scenes, views);
-    if (auto submitted =
-            renderer.submit(scenes, views, settings.width, settings.height);
+    if (auto submitted = renderer.submit(scenes, views, settings.width, settings.height);
         !submitted)
       return submitted.error();
     summary.renderSeconds += secondsSince(frameStart);

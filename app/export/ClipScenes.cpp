@@ -67,9 +67,7 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
   const bool grid = settings.layout == ExportLayout::Grid;
   const bool compareHands = settings.layout == ExportLayout::CompareHands;
   const bool gridOfCameras = grid && input.models.empty();
-  const std::size_t count = gridOfCameras ? 4
-                            : grid || compareHands ? 1 + input.models.size()
-                                                   : 1;
+  const std::size_t count = gridOfCameras ? 4 : grid || compareHands ? 1 + input.models.size() : 1;
   out.band_ = settings.burnIn && count > 1 ? burnInBandHeight(settings.height) : 0;
   const int height = settings.height - out.band_;
   const std::vector<render::Pane> areas =
@@ -82,14 +80,16 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
     PaneSpec pane;
     pane.area = areas[i];
     pane.scene = gridOfCameras ? 0 : i;
-    pane.preset = gridOfCameras ? std::array{render::CameraPreset::Front, render::CameraPreset::Side,
-                                             render::CameraPreset::Top, render::CameraPreset::Hands}[i]
+    pane.preset = gridOfCameras
+                      ? std::array{render::CameraPreset::Front, render::CameraPreset::Side,
+                                   render::CameraPreset::Top, render::CameraPreset::Hands}[i]
                   : compareHands ? (oneHand ? settings.camera : render::CameraPreset::Hands)
                                  : settings.camera;
     if (settings.burnIn && count > 1)
       pane.label = gridOfCameras ? std::string(cameraPresetName(pane.preset))
-                   : i == 0      ? "captured"
-                                 : modelPaneLabel(out.modelLabels_[i - 1], out.models_[i - 1], out.take_);
+                   : i == 0
+                       ? "captured"
+                       : modelPaneLabel(out.modelLabels_[i - 1], out.models_[i - 1], out.take_);
     out.panes_.push_back(std::move(pane));
   }
   if (settings.handsInset)
@@ -97,7 +97,10 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
       const render::Pane& area = areas[i];
       const int w = int(area.width * kInsetFraction), h = int(area.height * kInsetFraction);
       out.panes_.push_back({{area.x + area.width - w, area.y + area.height - h, w, h},
-                            render::CameraPreset::Hands, out.panes_[i].scene, "", {}});
+                            render::CameraPreset::Hands,
+                            out.panes_[i].scene,
+                            "",
+                            {}});
     }
 
   render::Scene framing;
@@ -130,8 +133,8 @@ std::vector<render::Scene> ClipScenes::scenesAt(std::size_t index) const {
     // The same body colour as the capture's, as in the studio: only the fingers differ.
     scene.characters.push_back({mesh_, worldPose(models_[m], index), render::kBodyColours[0], {}});
     if (referenceGhost_)
-      scene.characters.front().ghosts.push_back({takePose, render::kReferenceGhostColour,
-                                                 "captured", render::kReferenceGhostOpacity});
+      scene.characters.front().ghosts.push_back(
+          {takePose, render::kReferenceGhostColour, "captured", render::kReferenceGhostOpacity});
     scenes.push_back(std::move(scene));
   }
   return scenes;

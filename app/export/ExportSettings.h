@@ -59,8 +59,8 @@ struct ExportSettings {
   ExportLayout layout = ExportLayout::Single;
   render::CameraPreset camera = render::CameraPreset::Front;
   render::CameraOptions cameraOptions; ///< wrist-stabilised hand cameras
-  bool handsInset = false;     ///< both hands in a corner of each body view (not compare-hands)
-  bool referenceGhost = true;  ///< the captured hands, faint, under each model's in its pane
+  bool handsInset = false;    ///< both hands in a corner of each body view (not compare-hands)
+  bool referenceGhost = true; ///< the captured hands, faint, under each model's in its pane
   double from = 0.0;
   std::optional<double> to; ///< none: the end of the take
   int width = 1280;

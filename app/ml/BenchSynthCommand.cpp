@@ -94,8 +94,8 @@ double synthesisSeconds(FingerSynthesizer& synthesizer, const Motion& take) {
 /// same skeleton under other names, which goes through the retargeting (Retargeting.h).
 void benchRetargeting(const BenchTake& take, Preset preset) {
   FingerSynthesizer synthesizer;
-  synthesizer.model = createFingerModel(
-      makeModelSpec(Architecture::Tcn, preset, take.inputDim, take.outputDim), 1);
+  synthesizer.model =
+      createFingerModel(makeModelSpec(Architecture::Tcn, preset, take.inputDim, take.outputDim), 1);
   synthesizer.skeleton = {take.motion.skeleton, take.layout};
   synthesizer.axes = take.axes;
   synthesizer.inputs = NormalisationBuilder(take.inputDim).build();

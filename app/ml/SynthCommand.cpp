@@ -27,7 +27,9 @@ int runSynth(const std::vector<std::string>& args) {
        {"seed", "N", "VRNN sampling seed (default 1)"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
        {"exact", "", "LSTM and VRNN: run frame after frame over the whole take"},
-       {"roles", "FILE", "roles file for the take's skeleton (see twh skeleton); default TAKE.bvh.roles.json if there"}});
+       {"roles", "FILE",
+        "roles file for the take's skeleton (see twh skeleton); default TAKE.bvh.roles.json if "
+        "there"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   for (const char* required : {"model", "bvh", "out"})

@@ -120,8 +120,7 @@ std::optional<std::string> readSkeleton(const Json& header, SynthesisSkeleton& o
     const Json& joint = joints[j];
     const std::string what = "skeleton joint " + std::to_string(j);
     const std::string name = joint.value("name", "");
-    if (name.empty() || !names.insert(name).second)
-      return what + ": a name of its own is needed";
+    if (name.empty() || !names.insert(name).second) return what + ": a name of its own is needed";
     const auto parent = jointIndex(joint, "parent", -1, j);
     if (!parent) return what + ": parent must be -1 or an earlier joint";
     glm::dvec3 offset;

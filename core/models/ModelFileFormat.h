@@ -55,8 +55,8 @@ struct ModelFileContents {
 };
 
 /// The bytes of a model file holding `contents` (version 1 without a skeleton when its
-/// skeleton is the TWH skeleton, else kModelFileVersion with it), whose tensors lie one after another in
-/// `data` in table order (the header's parameter count, data size and checksum are
+/// skeleton is the TWH skeleton, else kModelFileVersion with it), whose tensors lie one after
+/// another in `data` in table order (the header's parameter count, data size and checksum are
 /// computed here). A training summary that is not a JSON object is written as {}.
 std::string encodeModelFile(const ModelFileContents& contents);
 
@@ -64,11 +64,11 @@ std::string encodeModelFile(const ModelFileContents& contents);
 /// one is refused with both numbers), header JSON and the type of every field,
 /// architecture and preset, the skeleton (unique names, parents before children, finite
 /// offsets, known roles, a layout), sizes equal to the preset's, layout names equal to the
-/// skeleton's layout and pipeline version equal to this build's, normalisation sizes and finite positive stds, unit distal axes, a
-/// training object, a tensor table of unique names with positive shapes whose tensors
-/// follow one another and fill the data exactly, the parameter count, the data size
-/// (truncation) and the checksum. Whether the tensors are those of the architecture is
-/// checked when binding them (loadModelFile). Never executes anything from the file.
+/// skeleton's layout and pipeline version equal to this build's, normalisation sizes and finite
+/// positive stds, unit distal axes, a training object, a tensor table of unique names with positive
+/// shapes whose tensors follow one another and fill the data exactly, the parameter count, the data
+/// size (truncation) and the checksum. Whether the tensors are those of the architecture is checked
+/// when binding them (loadModelFile). Never executes anything from the file.
 Result<ModelFileContents> decodeModelFile(std::string bytes, const std::string& file);
 
 /// decodeModelFile on the bytes of `path`; refuses a file that cannot be read.

@@ -23,8 +23,7 @@ std::vector<glm::dquat> runModel(FingerSynthesizer& synthesizer, TakeFrames& fra
 
 Result<Motion> synthesizeFingers(FingerSynthesizer& synthesizer, const Motion& take,
                                  const FeatureTrack* audio10, std::uint64_t seed,
-                                 const std::string& file,
-                                 const std::string& rolesFile) {
+                                 const std::string& file, const std::string& rolesFile) {
   if (take.frameCount == 0) return Error{file, 0, "the take has no frames"};
   auto roles = loadJointRoles(take.skeleton, file, rolesFile);
   if (!roles) return roles.error();

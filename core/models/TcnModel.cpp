@@ -109,8 +109,7 @@ public:
         const torch::Tensor offset = joints_[std::int64_t(k)];
         position = orientation.defined() ? position + quatRotate(orientation, offset)
                                          : offset.expand_as(rotation[k].slice(-1, 1, 4));
-        orientation =
-            orientation.defined() ? quatMultiply(orientation, rotation[k]) : rotation[k];
+        orientation = orientation.defined() ? quatMultiply(orientation, rotation[k]) : rotation[k];
       }
       tips.push_back(position + quatRotate(orientation, tips_[std::int64_t(c)]));
     }

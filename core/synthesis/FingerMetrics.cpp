@@ -19,8 +19,8 @@ double frameAngleSumDegrees(const Motion& synthesized, const Motion& captured, s
   double sum = 0.0;
   for (int joint : fingers) {
     // The angle of the relative rotation, from atan2 (exactly 0 for equal rotations).
-    const glm::dquat r = glm::conjugate(jointRotation(synthesized, f, joint)) *
-                         jointRotation(captured, f, joint);
+    const glm::dquat r =
+        glm::conjugate(jointRotation(synthesized, f, joint)) * jointRotation(captured, f, joint);
     sum += glm::degrees(2.0 * std::atan2(glm::length(glm::dvec3(r.x, r.y, r.z)), std::abs(r.w)));
   }
   return sum;

@@ -214,7 +214,6 @@ FingerCapture fingersFromName(const NameInfo& name) {
   return FingerCapture::Unknown;
 }
 
-
 // The number of the innermost "session{S}" folder in a generic path, as in the TWH release.
 std::optional<unsigned long> sessionOf(std::string_view dir) {
   std::optional<unsigned long> session;

@@ -33,8 +33,9 @@ void checkHandFills(const Scene& scene, const FrameView& view, std::size_t side)
     joints.insert(joints.end(), finger.begin(), finger.end());
   glm::vec2 low(1e9f), high(-1e9f);
   for (int joint : joints) {
-    const glm::vec3 p = view.camera.project(glm::vec3(character.pose[std::size_t(joint)].translation),
-                                            view.area.width, view.area.height);
+    const glm::vec3 p =
+        view.camera.project(glm::vec3(character.pose[std::size_t(joint)].translation),
+                            view.area.width, view.area.height);
     CHECK(p.z > 0.0f);
     low = glm::min(low, glm::vec2(p)), high = glm::max(high, glm::vec2(p));
   }
@@ -65,9 +66,9 @@ TEST_CASE("camera presets are parsed by name and refuse others") {
 
 TEST_CASE("presets are numeric and reproducible") {
   const Scene scene = demoScene(60);
-  for (auto preset : {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top,
-                      CameraPreset::Hands, CameraPreset::LeftHand, CameraPreset::RightHand,
-                      CameraPreset::Follow})
+  for (auto preset :
+       {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top, CameraPreset::Hands,
+        CameraPreset::LeftHand, CameraPreset::RightHand, CameraPreset::Follow})
     CHECK(same(presetCamera(preset, scene, 16.0f / 9.0f),
                presetCamera(preset, demoScene(60), 16.0f / 9.0f)));
   const Camera front = presetCamera(CameraPreset::Front, scene, 16.0f / 9.0f);
@@ -116,11 +117,10 @@ TEST_CASE("the wrist-stabilised camera turns with the wrist, fingers up") {
     const Scene scene = demoScene(frame);
     const SceneCharacter& character = scene.characters.front();
     const HandLandmarks& hand = character.mesh->landmarks().hands[kRight];
-    const FrameView view =
-        presetViews(CameraPreset::RightHand, scene, {0, 0, 640, 720}, {true})[0];
+    const FrameView view = presetViews(CameraPreset::RightHand, scene, {0, 0, 640, 720}, {true})[0];
     const auto at = [&](int joint) {
-      return glm::vec2(view.camera.project(
-          glm::vec3(character.pose[std::size_t(joint)].translation), 640, 720));
+      return glm::vec2(
+          view.camera.project(glm::vec3(character.pose[std::size_t(joint)].translation), 640, 720));
     };
     // From the wrist to the knuckles is straight up the picture (y grows downwards),
     // whatever the forearm does.

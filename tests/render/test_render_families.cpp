@@ -144,7 +144,8 @@ TEST_CASE("every family's body is one piece from the head to the feet and stands
 }
 
 TEST_CASE("each hand camera fills its view with that hand, in every family") {
-  for (const char* stem : {"mixamo", "biovision", "optitrack", "cmu", "humanik", "blender", "xsens"}) {
+  for (const char* stem :
+       {"mixamo", "biovision", "optitrack", "cmu", "humanik", "blender", "xsens"}) {
     for (bool stabilised : {false, true}) {
       INFO(stem << (stabilised ? ", wrist-stabilised" : ""));
       const Family family = load(stem);
@@ -170,11 +171,11 @@ TEST_CASE("each hand camera fills its view with that hand, in every family") {
         CHECK(high.y <= 720.0f);
         CHECK(std::max(high.x - low.x, high.y - low.y) >= 360.0f);
         // A close-up of that hand: the other one, an arm span away, is out of the picture.
-        const glm::vec3 other = camera.project(
-            glm::vec3(scene.characters.front()
-                          .pose[std::size_t(family.roles.hands[1 - side])]
-                          .translation),
-            1280, 720);
+        const glm::vec3 other =
+            camera.project(glm::vec3(scene.characters.front()
+                                         .pose[std::size_t(family.roles.hands[1 - side])]
+                                         .translation),
+                           1280, 720);
         CHECK((other.z < 0.0f || other.x < 0.0f || other.x > 1280.0f || other.y < 0.0f ||
                other.y > 720.0f));
       }

@@ -1,6 +1,6 @@
-#include <iostream>
-
 #include "app/cli/Commands.h"
+
+#include <iostream>
 
 namespace twh::cli {
 
@@ -16,13 +16,14 @@ int runBench(const std::vector<std::string>& args) {
     forwarded.insert(forwarded.end(), args.begin(), args.end());
     return forwardToMl(forwarded);
   }
-  std::cout << "usage: twh bench bvh|features|export|render|synth [FILE]\n\n"
-               "  bvh [FILE]       parse a BVH (default: a generated 10-minute TWH take) with our\n"
-               "                   reader and with Assimp; prints MB/s and the ratio\n"
-               "  features [FILE]  GeMAPS extraction speed against real time and the FFT bound\n"
-               "  export           720p 30 fps MP4 export speed against real time, grid and single\n"
-               "  render           720p frames per second with read-back, single view and grid\n"
-               "  synth            finger-model inference and training speed (runs twh-ml)\n";
+  std::cout
+      << "usage: twh bench bvh|features|export|render|synth [FILE]\n\n"
+         "  bvh [FILE]       parse a BVH (default: a generated 10-minute TWH take) with our\n"
+         "                   reader and with Assimp; prints MB/s and the ratio\n"
+         "  features [FILE]  GeMAPS extraction speed against real time and the FFT bound\n"
+         "  export           720p 30 fps MP4 export speed against real time, grid and single\n"
+         "  render           720p frames per second with read-back, single view and grid\n"
+         "  synth            finger-model inference and training speed (runs twh-ml)\n";
   return what.empty() || what == "--help" ? (what.empty() ? 2 : 0) : 2;
 }
 

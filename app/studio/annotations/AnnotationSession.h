@@ -16,7 +16,8 @@ namespace twh::studio {
 /// `<take>.annotations.json`. Every edit goes through one method here, becomes one command
 /// on the stack (none when it changes nothing, or it is refused with a message, changing
 /// nothing), and is written to the sidecar at most `autosaveDelayMs` after it happened,
-/// atomically, so a crash loses at most that much. Needs no display: a QCoreApplication event loop drives the autosave.
+/// atomically, so a crash loses at most that much. Needs no display: a QCoreApplication event loop
+/// drives the autosave.
 class AnnotationSession : public QObject {
   Q_OBJECT
 

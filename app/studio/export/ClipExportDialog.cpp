@@ -139,8 +139,8 @@ exporter::ExportSettings ClipExportDialog::settings() const {
   settings.layout = exporter::ExportLayout(layout_->currentData().toInt());
   settings.camera = render::CameraPreset(camera_->currentData().toInt());
   settings.cameraOptions.stabilised = stabilised_->isChecked();
-  settings.handsInset = handsInset_->isChecked() &&
-                        settings.layout != exporter::ExportLayout::CompareHands;
+  settings.handsInset =
+      handsInset_->isChecked() && settings.layout != exporter::ExportLayout::CompareHands;
   const QSize size = size_->currentData().toSize();
   settings.width = size.width();
   settings.height = size.height();

@@ -26,7 +26,7 @@ struct ClipExportDefaults {
   bool overlayModels = false;
   bool comparedModels = false; ///< some compared model has a result (the compare layouts)
   bool stabilised = false;     ///< the view's hand cameras turn with the wrist
-  bool annotations = false; ///< the take has annotation tiers to burn in
+  bool annotations = false;    ///< the take has annotation tiers to burn in
   QString output;
 };
 

@@ -50,8 +50,8 @@ void MainWindow::showExportDialog() {
   defaults.overlayModels = !models_->ghosts().empty();
   defaults.annotations = !annotations_->session().document().tiers().empty();
   defaults.comparedModels = !exportedModels(exporter::ExportLayout::Grid, *models_).empty();
-  const bool comparingHands =
-      compareMode() && defaults.comparedModels && viewport_->compareLayout() != CompareLayout::Bodies;
+  const bool comparingHands = compareMode() && defaults.comparedModels &&
+                              viewport_->compareLayout() != CompareLayout::Bodies;
   defaults.layout = comparingHands           ? exporter::ExportLayout::CompareHands
                     : compareMode()          ? exporter::ExportLayout::Grid
                     : defaults.overlayModels ? exporter::ExportLayout::Overlay

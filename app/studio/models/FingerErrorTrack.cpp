@@ -12,8 +12,8 @@ namespace twh::studio {
 
 FingerErrorTrack::FingerErrorTrack(QString title, double startSeconds,
                                    std::vector<double> errorPerSecond, QColor colour)
-    : title_(std::move(title)), start_(startSeconds),
-      errors_(std::move(errorPerSecond)), colour_(colour) {
+    : title_(std::move(title)), start_(startSeconds), errors_(std::move(errorPerSecond)),
+      colour_(colour) {
   const double largest = errors_.empty() ? 0.0 : *std::max_element(errors_.begin(), errors_.end());
   axisMax_ = std::max(5.0, std::ceil(largest / 5.0) * 5.0);
 }
@@ -53,8 +53,9 @@ void addFingerErrorTracks(TimelineView& timeline, const ModelsPanel& models, boo
       if (!result->handErrorPerSecond[hand].empty())
         timeline.addTrack(std::make_unique<FingerErrorTrack>(
             QCoreApplication::translate("FingerErrorTrack", "%1, %2")
-                .arg(name, hand == kLeft ? QCoreApplication::translate("FingerErrorTrack", "left")
-                                         : QCoreApplication::translate("FingerErrorTrack", "right")),
+                .arg(name, hand == kLeft
+                               ? QCoreApplication::translate("FingerErrorTrack", "left")
+                               : QCoreApplication::translate("FingerErrorTrack", "right")),
             start, result->handErrorPerSecond[hand], models.colour(i)));
   }
 }

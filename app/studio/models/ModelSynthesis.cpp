@@ -65,8 +65,9 @@ Result<SynthesisResult> synthesizeRange(StudioModel& model, const LoadedTake& ta
   if (captured.frameCount == 0) return Error{file, 0, "the range to synthesize holds no frames"};
   std::optional<FeatureTrack> audio;
   if (take.features) audio = audioOfRange(*take.features, take.motion, range);
-  auto motion = synthesizeFingers(*model.synthesizer, captured, audio ? &*audio : nullptr,
-                                  kSynthesisSeed, file, take.files.roles ? take.files.roles->string() : "");
+  auto motion =
+      synthesizeFingers(*model.synthesizer, captured, audio ? &*audio : nullptr, kSynthesisSeed,
+                        file, take.files.roles ? take.files.roles->string() : "");
   if (!motion) return motion.error();
   auto error = fingerAngleErrorDegrees(*motion, captured);
   if (!error) return error.error();
@@ -113,8 +114,9 @@ void SynthesisCache::insert(const std::filesystem::path& take, const std::filesy
   entries_[{take.string(), model.string(), result->range}] = std::move(result);
 }
 
-std::shared_ptr<const SynthesisResult> SynthesisCache::widest(const std::filesystem::path& take,
-                                                              const std::filesystem::path& model) const {
+std::shared_ptr<const SynthesisResult>
+SynthesisCache::widest(const std::filesystem::path& take,
+                       const std::filesystem::path& model) const {
   std::shared_ptr<const SynthesisResult> best;
   for (const auto& [key, result] : entries_)
     if (std::get<0>(key) == take.string() && std::get<1>(key) == model.string() &&

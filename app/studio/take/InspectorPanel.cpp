@@ -102,7 +102,8 @@ void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
                                    .arg(take_->fingers.rangeDegrees, 0, 'f', 1)
                              : tr("fixed pose (%1 finger joints)").arg(take_->fingers.jointCount));
   std::string lacks;
-  for (const std::string& part : take_->roles.missingParts()) lacks += (lacks.empty() ? "" : ", ") + part;
+  for (const std::string& part : take_->roles.missingParts())
+    lacks += (lacks.empty() ? "" : ", ") + part;
   if (!lacks.empty()) addFact(tr("Skeleton lacks"), QString::fromStdString(lacks));
   if (take_->audio) {
     addFact(tr("Audio"), QString::fromStdString(take_->files.wav->filename().string()));

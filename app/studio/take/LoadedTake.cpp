@@ -25,7 +25,8 @@ Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
   if (!bvh) return bvh.error();
   take->motion = std::move(bvh->motion);
   take->warnings = std::move(bvh->warnings);
-  auto roles = loadJointRoles(take->motion.skeleton, files.bvh.string(), files.roles ? files.roles->string() : "");
+  auto roles = loadJointRoles(take->motion.skeleton, files.bvh.string(),
+                              files.roles ? files.roles->string() : "");
   if (!roles) return roles.error();
   take->roles = std::move(roles.value());
   take->floor = groundHeight(take->motion, take->roles);
@@ -33,8 +34,9 @@ Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
   if (files.partnerBvh) {
     if (!progress(30, "Reading the partner's motion")) return cancelled;
     auto partner = readBvh(*files.partnerBvh, readOptions);
-    auto partnerRoles = partner ? loadJointRoles(partner->motion.skeleton, files.partnerBvh->string())
-                                : Result<SkeletonRoles>(partner.error());
+    auto partnerRoles = partner
+                            ? loadJointRoles(partner->motion.skeleton, files.partnerBvh->string())
+                            : Result<SkeletonRoles>(partner.error());
     if (partnerRoles) {
       take->partner = std::move(partner->motion);
       take->partnerRoles = std::move(partnerRoles.value());

@@ -279,15 +279,15 @@ void TimelineView::paintEvent(QPaintEvent*) {
     const QPointF tip(8.0, rows[i].top + 10.0);
     painter.setBrush(timelineColors::kDimText);
     painter.setPen(Qt::NoPen);
-    painter.drawPolygon(folded ? QPolygonF({tip + QPointF(0, -4), tip + QPointF(0, 4),
-                                            tip + QPointF(5, 0)})
-                               : QPolygonF({tip + QPointF(-1, -3), tip + QPointF(7, -3),
-                                            tip + QPointF(3, 2)}));
+    painter.drawPolygon(
+        folded ? QPolygonF({tip + QPointF(0, -4), tip + QPointF(0, 4), tip + QPointF(5, 0)})
+               : QPolygonF({tip + QPointF(-1, -3), tip + QPointF(7, -3), tip + QPointF(3, 2)}));
     painter.setBrush(Qt::NoBrush);
     painter.setPen(timelineColors::kText);
     const QRect text = header.adjusted(18, 3, -40, -3);
-    painter.drawText(text, Qt::AlignLeft | Qt::AlignTop,
-                     painter.fontMetrics().elidedText(track.title(), Qt::ElideMiddle, text.width()));
+    painter.drawText(
+        text, Qt::AlignLeft | Qt::AlignTop,
+        painter.fontMetrics().elidedText(track.title(), Qt::ElideMiddle, text.width()));
     if (folded) {
       painter.setClipRect(viewport);
       painter.setPen(timelineColors::kGrid);
@@ -324,8 +324,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
   painter.setPen(QPen(timelineColors::kPlayhead, 0.0));
   painter.drawLine(QPointF(x, 0), QPointF(x, bottom));
   painter.setBrush(timelineColors::kPlayhead);
-  painter.drawPolygon(QPolygonF({QPointF(x - kPlayheadHalfWidth, 0),
-                                 QPointF(x + kPlayheadHalfWidth, 0), QPointF(x, 7)}));
+  painter.drawPolygon(QPolygonF(
+      {QPointF(x - kPlayheadHalfWidth, 0), QPointF(x + kPlayheadHalfWidth, 0), QPointF(x, 7)}));
 }
 
 void TimelineView::resizeEvent(QResizeEvent*) {

@@ -62,8 +62,8 @@ void SceneWidget::setTake(std::shared_ptr<const LoadedTake> take) {
   }
   placement_ = {};
   if (!scene_.characters.empty() && take_->partner && take_->partner->frameCount > 0) {
-    if (auto partnerMesh =
-            render::CharacterMesh::build(take_->partner->skeleton, take_->partnerRoles, take_->partnerFloor)) {
+    if (auto partnerMesh = render::CharacterMesh::build(take_->partner->skeleton,
+                                                        take_->partnerRoles, take_->partnerFloor)) {
       render::SceneCharacter partner;
       partner.mesh = partnerMesh.value();
       partner.colour = render::kBodyColours[1];
@@ -87,7 +87,8 @@ void SceneWidget::setFrame(std::int64_t frame) {
   if (frame == frame_) return;
   poseCharacters(frame);
   // Compare panes are framed on the pose too: their hand cameras follow the hands.
-  if (render::followsPose(preset_) || (!compare_.empty() && compareLayout_ != CompareLayout::Bodies))
+  if (render::followsPose(preset_) ||
+      (!compare_.empty() && compareLayout_ != CompareLayout::Bodies))
     reframe();
   update();
 }
@@ -184,10 +185,10 @@ std::vector<render::FrameView> SceneWidget::presetViews() const {
   const bool handPreset = preset_ == render::CameraPreset::LeftHand ||
                           preset_ == render::CameraPreset::RightHand ||
                           preset_ == render::CameraPreset::Hands;
-  const render::CameraPreset preset =
-      compareLayout_ == CompareLayout::Hands ? (handPreset ? preset_ : render::CameraPreset::Hands)
-      : handPreset                           ? render::CameraPreset::Front
-                                             : preset_;
+  const render::CameraPreset preset = compareLayout_ == CompareLayout::Hands
+                                          ? (handPreset ? preset_ : render::CameraPreset::Hands)
+                                      : handPreset ? render::CameraPreset::Front
+                                                   : preset_;
   const std::vector<render::Pane> panes =
       count <= 2 ? render::gridPanes(1, count, w, h) : render::gridPanes(2, 2, w, h);
   for (int i = 0; i < count; ++i)
@@ -327,9 +328,9 @@ std::vector<render::Scene> SceneWidget::paneScenes() const {
     scenes.push_back(paneScene(scene_, compare_[i], frame_));
     // The captured hands under a model's, so that where they part shows at a glance.
     if (i > 0 && referenceGhost_ && !scene_.characters.empty() && compare_[i].motion)
-      scenes.back().characters.front().ghosts.push_back(
-          {scene_.characters.front().pose, render::kReferenceGhostColour, "captured",
-           render::kReferenceGhostOpacity});
+      scenes.back().characters.front().ghosts.push_back({scene_.characters.front().pose,
+                                                         render::kReferenceGhostColour, "captured",
+                                                         render::kReferenceGhostOpacity});
   }
   return scenes;
 }

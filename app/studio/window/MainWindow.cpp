@@ -185,8 +185,9 @@ void MainWindow::createActions() {
   });
   openDemoAction_ = action(tr("Open &Demo Take"), {}, &MainWindow::openDemoTake);
   rolesAction_ = action(tr("Joint &Roles..."), {}, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Pick a roles file for the take's skeleton"), {},
-                                                      tr("Roles (*.json);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Pick a roles file for the take's skeleton"), {},
+                                     tr("Roles (*.json);;All files (*)"));
     if (!path.isEmpty()) openRolesFile(path);
   });
   exportClipAction_ =
@@ -328,8 +329,8 @@ void MainWindow::createMenus() {
   reference->setChecked(true);
   reference->setShortcut(QKeySequence(Qt::Key_R));
   addAction(reference);
-  perHandErrorsAction_ = view->addAction(tr("Error Rows per &Hand"), this,
-                                         [this] { showModelResults(); });
+  perHandErrorsAction_ =
+      view->addAction(tr("Error Rows per &Hand"), this, [this] { showModelResults(); });
   perHandErrorsAction_->setCheckable(true);
   auto* cycle = view->addAction(tr("Next &Ghost (One Model, or All)"), this, [this] {
     ghostChoice_ = ghostChoice_ + 1 >= int(models_->ghosts().size()) ? -1 : ghostChoice_ + 1;
@@ -460,8 +461,7 @@ void MainWindow::showGhosts() {
   std::vector<ModelMotion> ghosts = models_->ghosts();
   if (ghostChoice_ >= int(ghosts.size())) ghostChoice_ = ghosts.empty() ? 0 : -1;
   // One model's hands at a time reads; all of them on one hand is a tangle.
-  if (ghostChoice_ >= 0 && !ghosts.empty())
-    ghosts = {ghosts[std::size_t(ghostChoice_)]};
+  if (ghostChoice_ >= 0 && !ghosts.empty()) ghosts = {ghosts[std::size_t(ghostChoice_)]};
   viewport_->setGhosts(std::move(ghosts));
 }
 

@@ -40,11 +40,16 @@ ShortcutTask taskOf(const QMenu* menu) {
 
 QString taskName(ShortcutTask task) {
   switch (task) {
-  case ShortcutTask::Playback: return QObject::tr("Playback");
-  case ShortcutTask::View: return QObject::tr("View");
-  case ShortcutTask::Annotation: return QObject::tr("Annotation");
-  case ShortcutTask::Files: return QObject::tr("Files");
-  case ShortcutTask::Help: return QObject::tr("Help");
+  case ShortcutTask::Playback:
+    return QObject::tr("Playback");
+  case ShortcutTask::View:
+    return QObject::tr("View");
+  case ShortcutTask::Annotation:
+    return QObject::tr("Annotation");
+  case ShortcutTask::Files:
+    return QObject::tr("Files");
+  case ShortcutTask::Help:
+    return QObject::tr("Help");
   }
   return {};
 }
@@ -71,8 +76,8 @@ std::vector<ShortcutRow> actionShortcutRows(const QList<QAction*>& actions) {
     const QString text = action->text().remove(QLatin1Char('&'));
     for (const QKeySequence& keys : action->shortcuts())
       if (!keys.isEmpty())
-        rows.push_back({keys.toString(QKeySequence::NativeText), text,
-                        titleOf(menuOf(*action)), taskOf(menuOf(*action))});
+        rows.push_back({keys.toString(QKeySequence::NativeText), text, titleOf(menuOf(*action)),
+                        taskOf(menuOf(*action))});
   }
   return rows;
 }

@@ -1,6 +1,6 @@
 // The timeline as it is on screen during playback, read back from the X server (Xvfb).
-#include "tests/studio/StudioTestApp.h"
 #include "app/studio/timeline/TimelineView.h"
+#include "tests/studio/StudioTestApp.h"
 
 #include <QApplication>
 #include <QImage>
@@ -25,7 +25,10 @@ public:
 };
 
 QImage onScreen(QWidget& widget) {
-  return widget.screen()->grabWindow(widget.winId()).toImage().convertToFormat(QImage::Format_RGB32);
+  return widget.screen()
+      ->grabWindow(widget.winId())
+      .toImage()
+      .convertToFormat(QImage::Format_RGB32);
 }
 
 } // namespace

@@ -145,8 +145,8 @@ TEST_CASE("a click on a row's header folds it, and it stays folded when rows are
   TenRows rows;
   const int open = rows.view.trackRect(2).height();
   const QPoint header(20, rows.view.trackRect(2).center().y());
-  QMouseEvent press(QEvent::MouseButtonPress, header, rows.view.mapToGlobal(header),
-                    Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QMouseEvent press(QEvent::MouseButtonPress, header, rows.view.mapToGlobal(header), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(&rows.view, &press);
   CHECK(rows.view.collapsed(QStringLiteral("row 2")));
   CHECK(rows.view.trackRect(2).height() == TimelineView::kCollapsedHeight);
@@ -158,8 +158,8 @@ TEST_CASE("a click on a row's header folds it, and it stays folded when rows are
         std::make_unique<RecordingTrack>(QStringLiteral("row %1").arg(i), &rows.presses[i]));
   CHECK(rows.view.trackRect(2).height() == TimelineView::kCollapsedHeight);
   const QPoint again(20, rows.view.trackRect(2).center().y());
-  QMouseEvent second(QEvent::MouseButtonPress, again, rows.view.mapToGlobal(again),
-                     Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QMouseEvent second(QEvent::MouseButtonPress, again, rows.view.mapToGlobal(again), Qt::LeftButton,
+                     Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(&rows.view, &second);
   CHECK_FALSE(rows.view.collapsed(QStringLiteral("row 2")));
 }
