@@ -138,6 +138,58 @@ TEST_CASE("an overlay draws each model's hands over the take") {
   CHECK(vermillion > 200);
 }
 
+TEST_CASE("compare-hands shows both hands of the take and of a model, which differ where the "
+          "fingers do") {
+  ExportInput input = demoInput();
+  // The model: the take with straight fingers (every finger rotation zero), arms as captured.
+  Motion model = input.take;
+  for (int joint : input.roles.fingerJoints()) {
+    const JointChannels& channels = model.skeleton.channels[std::size_t(joint)];
+    for (std::uint8_t c = 0; c < channels.count; ++c)
+      if (channels.types[c] >= ChannelType::Xrotation)
+        for (std::size_t f = 0; f < model.frameCount; ++f)
+          model.frame(f)[channels.first + c] = 0.0;
+  }
+  input.models.push_back({"straight", std::move(model)});
+  ExportSettings settings = smallClip(2.0, 2.2, "compare-hands.mp4");
+  settings.layout = ExportLayout::CompareHands;
+  settings.burnIn = false;
+  REQUIRE(exportClip(input, settings, renderer()).ok());
+  const QImage frame = decodeFrame(settings.out, 0.1);
+  // Two panes side by side, each split in a right-hand and a left-hand half: a hand in each.
+  const QRect quarters[] = {
+      {0, 0, 159, 360}, {160, 0, 159, 360}, {321, 0, 159, 360}, {481, 0, 159, 360}};
+  for (const QRect& quarter : quarters)
+    CHECK(colouredShare(frame, quarter) > 0.06);
+  long differing = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 319; ++x) {
+      const QRgb a = frame.pixel(x, y), b = frame.pixel(x + 321, y);
+      differing += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) > 60;
+    }
+  CHECK(differing > 2000); // straight fingers against curled ones, and the faint captured hand
+}
+
+TEST_CASE("the hands inset puts both hands in the corner of a body view") {
+  const ExportInput input = demoInput();
+  ExportSettings plain = smallClip(2.0, 2.2, "no-inset.mp4");
+  plain.burnIn = false;
+  ExportSettings inset = plain;
+  inset.out = scratch().path() / "inset.mp4";
+  inset.handsInset = true;
+  REQUIRE(exportClip(input, plain, renderer()).ok());
+  REQUIRE(exportClip(input, inset, renderer()).ok());
+  const QImage without = decodeFrame(plain.out, 0.1);
+  const QImage with = decodeFrame(inset.out, 0.1);
+  // The inset: the bottom right third; the floor there before, hands now.
+  const QRect corner(640 - 217, 360 - 122, 217, 122);
+  CHECK(colouredShare(without, corner) < 0.02);
+  CHECK(colouredShare(with, corner) > 0.08);
+  // Outside it the picture is the same.
+  CHECK(colouredShare(with, QRect(240, 60, 160, 150)) ==
+        Approx(colouredShare(without, QRect(240, 60, 160, 150))).margin(0.01));
+}
+
 TEST_CASE("cancelling an export leaves nothing behind") {
   const ExportInput input = demoInput();
   fs::create_directories(scratch().path() / "cancel");
