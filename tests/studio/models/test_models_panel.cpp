@@ -154,6 +154,30 @@ TEST_CASE("compare mode shows four labelled panes and the error table has number
   CHECK(panes[3].label.rfind("VRNN ", 0) == 0);
   for (const auto& pane : panes)
     CHECK(pane.motion);
+  // Compare opens in the hand views: each pane's two halves hold a hand, and a model's pane
+  // differs from the capture's where its fingers do (the arm is the same in all four).
+  window.transport().seek(21.0);
+  REQUIRE(processUntil([&] { return window.viewport().views().size() == 8; }));
+  const std::vector<twh::render::FrameView> views = window.viewport().views();
+  const QImage picture = window.viewport().grabFramebuffer();
+  const qreal ratio = window.viewport().devicePixelRatioF();
+  const auto pixel = [&](const twh::render::FrameView& view, int x, int y) {
+    return picture.pixel(int((view.area.x + x) * ratio), int((view.area.y + y) * ratio));
+  };
+  for (std::size_t model = 1; model < 4; ++model)
+    for (std::size_t half = 0; half < 2; ++half) {
+      const twh::render::FrameView& captured = views[half];
+      const twh::render::FrameView& synthesized = views[2 * model + half];
+      CHECK(synthesized.camera == captured.camera);
+      long differing = 0;
+      // Away from the label (top) and the legend (bottom).
+      for (int y = 30; y < captured.area.height - 30; y += 2)
+        for (int x = 0; x < captured.area.width; x += 2) {
+          const QRgb a = pixel(captured, x, y), b = pixel(synthesized, x, y);
+          differing += std::abs(qRed(a) - qRed(b)) + std::abs(qBlue(a) - qBlue(b)) > 40;
+        }
+      CHECK(differing > 50);
+    }
 
   models.setSelection(21.0, 22.0);
   const QTableWidget& table = models.errorTable();
