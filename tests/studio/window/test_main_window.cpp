@@ -273,6 +273,23 @@ TEST_CASE("a GENEA main-agent BVH opened as a file pairs its interlocutor, as it
   CHECK(current->font(0).bold());
 }
 
+TEST_CASE("a take without audio says so on the timeline", "[window]") {
+  test::studioApp();
+  TempDir dir("no-audio");
+  twh::DemoTakeOptions options;
+  options.seconds = 2.0;
+  const auto paths = twh::writeDemoTake(dir.path(), options);
+  REQUIRE(paths.ok());
+  fs::remove(paths->wav);
+  MainWindow window(environmentIn(dir));
+  window.show();
+  window.openPaths({QString::fromStdString(paths->bvh.string())});
+  REQUIRE(waitForTake(window));
+  CHECK_FALSE(window.take()->audio);
+  REQUIRE(window.timeline().trackCount() == 1);
+  CHECK(window.timeline().track(0).title() == "Audio");
+}
+
 TEST_CASE("the timeline dock's height is remembered", "[window]") {
   test::studioApp();
   TempDir dir("dock-height");
