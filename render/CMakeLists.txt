@@ -7,8 +7,6 @@ set(TWH_SHADERS
   ${PROJECT_SOURCE_DIR}/resources/shaders/floor.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/background.frag
-  ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.vert
-  ${PROJECT_SOURCE_DIR}/resources/shaders/fxaa.frag
   ${PROJECT_SOURCE_DIR}/resources/shaders/shadow.frag
 )
 set(TWH_SHADER_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
@@ -30,7 +28,7 @@ add_library(twh_render STATIC
   ContactShadow.cpp
   DyadPlacement.cpp
   CpuFxaa.cpp
-  FxaaPass.cpp
+  FxaaRegion.cpp
   HeadlessDisplay.cpp
   HeapRetention.cpp
   ImportedCharacter.cpp

@@ -7,7 +7,7 @@
 namespace twh::render {
 namespace {
 
-// fxaa.frag's constants, luma on 0..255 bytes.
+// FXAA's constants, luma on 0..255 bytes.
 constexpr float kLumaR = 0.299f / 255.0f, kLumaG = 0.587f / 255.0f, kLumaB = 0.114f / 255.0f;
 constexpr float kReduceMin = 1.0f / 128.0f;
 constexpr float kReduceMul = 1.0f / 8.0f;
@@ -24,8 +24,8 @@ struct Colour {
   float luma() const { return r * kLumaR + g * kLumaG + b * kLumaB; }
 };
 
-/// The region and a margin of kMargin pixels around it, copied with clamp-to-edge (as the
-/// GPU pass's texture samples), so that no read needs a bounds check.
+/// The region and a margin of kMargin pixels around it, copied with clamp-to-edge (as a
+/// texture sampled with GL_CLAMP_TO_EDGE), so that no read needs a bounds check.
 struct Padded {
   const std::uint8_t* pixels;
   int width; ///< of a row, margins included
@@ -51,10 +51,10 @@ std::uint8_t toByte(float value) {
 
 } // namespace
 
-void CpuFxaa::apply(QImage& image, std::span<const FxaaPass::Region> regions) {
+void CpuFxaa::apply(QImage& image, std::span<const FxaaRegion> regions) {
   if (image.format() != QImage::Format_RGBX8888) return;
   // Every region is copied before any is smoothed: regions of neighbouring panes lie
-  // within each other's reach, and the GPU pass reads the unsmoothed picture too.
+  // within each other's reach, and each must read the picture as drawn.
   copies_.resize(regions.size());
   for (std::size_t i = 0; i < regions.size(); ++i)
     copyRegion(image, regions[i], copies_[i]);
@@ -62,7 +62,7 @@ void CpuFxaa::apply(QImage& image, std::span<const FxaaPass::Region> regions) {
     smoothRegion(image, copies_[i]);
 }
 
-void CpuFxaa::copyRegion(const QImage& image, const FxaaPass::Region& region, Copy& out) {
+void CpuFxaa::copyRegion(const QImage& image, const FxaaRegion& region, Copy& out) {
   const int width = image.width(), height = image.height();
   out.x = std::max(region.x, 0), out.y = std::max(region.y, 0);
   out.width = std::max(std::min(region.x + region.width, width) - out.x, 0);
@@ -71,7 +71,7 @@ void CpuFxaa::copyRegion(const QImage& image, const FxaaPass::Region& region, Co
   const int pw = out.width + 2 * kMargin, ph = out.height + 2 * kMargin;
   out.pixels.resize(std::size_t(pw) * std::size_t(ph) * 4);
   out.luma.resize(std::size_t(pw) * std::size_t(ph));
-  // Image columns and rows clamped to the image, as the GPU pass's texture samples.
+  // Image columns and rows clamped to the image, as GL_CLAMP_TO_EDGE samples a texture.
   const int copyFrom = std::max(out.x - kMargin, 0);
   const int copyTo = std::min(out.x + out.width + kMargin, width);
   const int left = copyFrom - (out.x - kMargin); // padded columns left of the image

@@ -1,6 +1,6 @@
 #include "render/OffscreenRenderer.h"
 
-#include "render/FxaaPass.h"
+#include "render/FxaaRegion.h"
 #include "render/PaneOverlay.h"
 #include "render/SceneRenderer.h"
 
@@ -197,8 +197,7 @@ Result<Done> OffscreenRenderer::submit(std::span<const Scene> scenes,
     passes[pass].push_back({&scene,
                             views[i].camera,
                             {pane.x, height - pane.y - pane.height, pane.width, pane.height}});
-    if (fxaa_)
-      drawn.smooth.push_back(FxaaPass::characterRegion(scene, views[i].camera, pane, height));
+    if (fxaa_) drawn.smooth.push_back(characterRegion(scene, views[i].camera, pane, height));
   }
   for (const std::vector<PaneDraw>& pass : passes)
     renderer_->drawFrame(pass);

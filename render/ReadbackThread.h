@@ -2,7 +2,7 @@
 
 #include "core/Error.h"
 #include "render/CpuFxaa.h"
-#include "render/FxaaPass.h"
+#include "render/FxaaRegion.h"
 
 #include <QImage>
 #include <condition_variable>
@@ -39,7 +39,7 @@ public:
     unsigned texture = 0;
     int width = 0, height = 0;
     GLsync drawn = nullptr;
-    std::vector<FxaaPass::Region> smooth; ///< ignored without FXAA
+    std::vector<FxaaRegion> smooth; ///< ignored without FXAA
   };
   /// Queues the frame; the image (Format_RGBX8888, top row first) arrives through the
   /// future once the pixels are read. Frames finish in the order given.

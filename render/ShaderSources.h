@@ -10,8 +10,6 @@ extern const char* const kFloorVert;
 extern const char* const kFloorFrag;
 extern const char* const kBackgroundVert;
 extern const char* const kBackgroundFrag;
-extern const char* const kFxaaVert;
-extern const char* const kFxaaFrag;
 extern const char* const kShadowFrag;
 
 } // namespace twh::render::shaders

@@ -46,6 +46,7 @@ add_library(twh_studio STATIC
   window/AboutText.cpp
   window/MainWindow.cpp
   window/MainWindowOpen.cpp
+  window/PlaybackBenchmark.cpp
   window/ShortcutsDialog.cpp
   window/StudioStyle.cpp
   # headers with Q_OBJECT, for AUTOMOC
@@ -62,6 +63,7 @@ add_library(twh_studio STATIC
   timeline/TimelineView.h
   view/SceneWidget.h
   window/MainWindow.h
+  window/PlaybackBenchmark.h
   window/ShortcutsDialog.h
 )
 set_target_properties(twh_studio PROPERTIES AUTOMOC ON)

@@ -1,7 +1,9 @@
 // twh-studio [TAKE|DIR ...] [--time S] [--compare] [--roles FILE] [--screenshot FILE.png]
-//            [--settings FILE.ini]
+//            [--bench-playback S] [--settings FILE.ini]
 #include "app/studio/models/ModelsPanel.h"
+#include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
+#include "app/studio/window/PlaybackBenchmark.h"
 #include "app/studio/window/StudioStyle.h"
 #include "render/HeapRetention.h"
 
@@ -48,6 +50,40 @@ void scheduleScreenshot(twh::studio::MainWindow& window, const QString& file, do
   });
 }
 
+// Plays the take for `seconds` once it is shown (with `compare`, once the models have
+// synthesized it) in a 1600x1000 window, prints the frame rates and quits.
+void scheduleBenchmark(twh::studio::MainWindow& window, double seconds, bool compare) {
+  window.resize(1600, 1000);
+  auto* benchmark = new twh::studio::PlaybackBenchmark(window, seconds);
+  QObject::connect(
+      benchmark, &twh::studio::PlaybackBenchmark::finished, &window,
+      [&window, compare](const twh::studio::PlaybackBenchmark::Result& result) {
+        const QSize view = window.viewport().size();
+        const QString description =
+            QStringLiteral("%1, %2x%3 window, 3D view %4x%5")
+                .arg(compare ? QStringLiteral("compare mode") : QStringLiteral("single view"))
+                .arg(window.width())
+                .arg(window.height())
+                .arg(view.width())
+                .arg(view.height());
+        std::fputs(qPrintable(twh::studio::PlaybackBenchmark::report(result, description)), stdout);
+        std::fflush(stdout);
+        QApplication::exit(0);
+      });
+  auto begin = [benchmark] { benchmark->start(); };
+  if (compare)
+    QObject::connect(&window.models(), &twh::studio::ModelsPanel::synthesisFinished, benchmark,
+                     begin);
+  else
+    QObject::connect(&window, &twh::studio::MainWindow::takeOpened, benchmark, begin);
+  QObject::connect(&window.jobs(), &twh::studio::BackgroundJob::finished, &window, [&window] {
+    if (!window.take() && !window.lastError().isEmpty()) {
+      std::fprintf(stderr, "twh-studio: %s\n", qPrintable(window.lastError()));
+      QApplication::exit(2);
+    }
+  });
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -86,7 +122,12 @@ int main(int argc, char** argv) {
       QStringLiteral("Joint roles file for the take given (see twh skeleton); default "
                      "TAKE.bvh.roles.json beside it."),
       QStringLiteral("FILE"));
-  parser.addOptions({time, screenshot, settings, compare, roles});
+  const QCommandLineOption benchPlayback(
+      QStringLiteral("bench-playback"),
+      QStringLiteral("Play S seconds in a 1600x1000 window, print the frames per second of "
+                     "the 3D view and the timeline, and exit."),
+      QStringLiteral("S"));
+  parser.addOptions({time, screenshot, settings, compare, roles, benchPlayback});
   parser.process(app);
 
   bool timeOk = false;
@@ -95,6 +136,21 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "twh-studio: --time expects seconds >= 0, got '%s'\n",
                  qPrintable(parser.value(time)));
     return 2;
+  }
+
+  double benchSeconds = 0.0;
+  if (parser.isSet(benchPlayback)) {
+    bool ok = false;
+    benchSeconds = parser.value(benchPlayback).toDouble(&ok);
+    if (!ok || benchSeconds <= 0.0) {
+      std::fprintf(stderr, "twh-studio: --bench-playback expects seconds > 0, got '%s'\n",
+                   qPrintable(parser.value(benchPlayback)));
+      return 2;
+    }
+    if (parser.isSet(screenshot)) {
+      std::fprintf(stderr, "twh-studio: --bench-playback and --screenshot exclude each other\n");
+      return 2;
+    }
   }
 
   twh::studio::StudioEnvironment environment;
@@ -112,7 +168,9 @@ int main(int argc, char** argv) {
   if (parser.isSet(roles)) window.setPendingRoles(parser.value(roles));
   if (parser.isSet(screenshot))
     scheduleScreenshot(window, parser.value(screenshot), startTime, parser.isSet(compare));
-  else if (startTime > 0.0)
+  else if (benchSeconds > 0.0)
+    scheduleBenchmark(window, benchSeconds, parser.isSet(compare));
+  if (!parser.isSet(screenshot) && startTime > 0.0)
     QObject::connect(&window, &twh::studio::MainWindow::takeOpened, &window,
                      [&window, startTime] { window.transport().seek(startTime); });
   if (parser.isSet(compare))

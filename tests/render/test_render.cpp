@@ -4,15 +4,11 @@
 #include "core/takes/DemoTakeGenerator.h"
 #include "render/CameraPresets.h"
 #include "render/CpuFxaa.h"
-#include "render/FxaaPass.h"
+#include "render/FxaaRegion.h"
 #include "render/OffscreenRenderer.h"
 
 #include <QGuiApplication>
 #include <QImage>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
-#include <QOpenGLFramebufferObject>
 #include <array>
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -391,7 +387,7 @@ TEST_CASE("FXAA smooths the character's edges as 4x MSAA does") {
   CHECK(differing(fxaa, aliased, {}, 12) < kWidth * kHeight / 20);
 }
 
-TEST_CASE("the export's FXAA on the CPU gives the pixels of the studio's GPU pass") {
+TEST_CASE("FXAA changes only its regions, each read from the picture as drawn") {
   Scene scene = demoScene();
   scene.floor = false;
   const Camera camera = preset(CameraPreset::Front, scene);
@@ -399,71 +395,29 @@ TEST_CASE("the export's FXAA on the CPU gives the pixels of the studio's GPU pas
   auto plain = OffscreenRenderer::create(0, false);
   REQUIRE(plain.ok());
   const SceneView view{camera, ""};
-  // Both passes work on OpenGL's rows (bottom first).
+  // FXAA regions are in OpenGL's rows (bottom first).
   const QImage aliased =
       plain.value()->render(scene, Layout::Single, {&view, 1}, kWidth, kHeight).value().mirrored();
   REQUIRE(aliased.format() == QImage::Format_RGBX8888);
   // Two regions 2 px apart through the middle of the character (as neighbouring panes'),
   // the second off the origin and reaching past the image.
-  const std::array<FxaaPass::Region, 2> regions{
+  const std::array<FxaaRegion, 2> regions{
       {{0, 0, kWidth / 2 - 1, kHeight}, {kWidth / 2 + 1, 20, kWidth / 2 + 40, kHeight - 20}}};
 
   QImage onCpu = aliased;
   CpuFxaa().apply(onCpu, regions);
 
-  QOpenGLContext context;
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  context.setFormat(format);
-  REQUIRE(context.create());
-  QOffscreenSurface surface;
-  surface.setFormat(context.format());
-  surface.create();
-  REQUIRE(context.makeCurrent(&surface));
-  QImage onGpu(kWidth, kHeight, QImage::Format_RGBX8888);
-  {
-    QOpenGLExtraFunctions& gl = *context.extraFunctions();
-    unsigned texture = 0;
-    gl.glGenTextures(1, &texture);
-    gl.glBindTexture(GL_TEXTURE_2D, texture);
-    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl.glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    gl.glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kWidth, kHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                    aliased.constBits());
-    QOpenGLFramebufferObject target(kWidth, kHeight);
-    REQUIRE(target.bind());
-    FxaaPass pass;
-    REQUIRE(pass.initialize(gl).ok());
-    pass.apply(texture, kWidth, kHeight, regions);
-    gl.glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    gl.glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, onGpu.bits());
-    pass.release();
-    target.release();
-    gl.glDeleteTextures(1, &texture);
-  }
-  context.doneCurrent();
-
-  // The GPU pass draws only the regions (the rest of its target is undefined); outside
-  // them the CPU must leave the picture as drawn.
-  long changed = 0, apart = 0, outside = 0;
+  // Outside the regions the picture stays as drawn; inside, the edges are smoothed.
+  long changed = 0, outside = 0;
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) {
-      const QRgb drawn = aliased.pixel(x, y), cpu = onCpu.pixel(x, y), gpu = onGpu.pixel(x, y);
-      if (std::none_of(regions.begin(), regions.end(), [&](const FxaaPass::Region& r) {
-            return x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height;
-          })) {
-        outside += cpu != drawn;
-        continue;
-      }
-      changed += cpu != drawn;
-      apart += std::max({std::abs(qRed(cpu) - qRed(gpu)), std::abs(qGreen(cpu) - qGreen(gpu)),
-                         std::abs(qBlue(cpu) - qBlue(gpu))}) > 1;
+      const bool inside = std::any_of(regions.begin(), regions.end(), [&](const FxaaRegion& r) {
+        return x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height;
+      });
+      (inside ? changed : outside) += onCpu.pixel(x, y) != aliased.pixel(x, y);
     }
-  INFO("smoothed " << changed << " pixels, " << apart << " more than a level from the GPU's");
+  INFO("smoothed " << changed << " pixels");
   CHECK(changed > 500);
-  CHECK(apart <= changed / 500);
   CHECK(outside == 0);
   // Each region reads the picture as it was before the call, not its neighbour's result.
   QImage firstAlone = aliased, secondAlone = aliased;

@@ -26,3 +26,6 @@ twh_add_test(test_export_clip XVFB SOURCES export/test_export_clip.cpp
 # The audio clock against a private PulseAudio server's null sink (scripts/install-deps
 # installs pulseaudio); no display needed.
 twh_add_test(test_audio_sync SOURCES playback/test_audio_sync.cpp LIBS twh_studio)
+# Pipelined drawing during playback, the playback benchmark, and a window without OpenGL.
+twh_add_test(test_scene_widget_drawing XVFB SOURCES view/test_scene_widget_drawing.cpp
+  LIBS twh_studio)

@@ -1,11 +1,13 @@
 #pragma once
 
 #include "app/studio/window/MainWindow.h"
+#include "core/takes/DemoTakeGenerator.h"
 #include "tests/support/TempDir.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QThread>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -46,6 +48,19 @@ inline StudioEnvironment environmentIn(const TempDir& dir) {
   environment.settingsFile = QString::fromStdString((dir.path() / "studio.ini").string());
   environment.cacheFolder = QString::fromStdString((dir.path() / "cache").string());
   return environment;
+}
+
+/// Writes a 4 s demo take into `dir`, shows `window` at `size` and opens the take, waiting
+/// until it has loaded.
+inline void openDemoIn(MainWindow& window, const TempDir& dir, QSize size = {1400, 900}) {
+  DemoTakeOptions options;
+  options.seconds = 4.0;
+  const auto paths = writeDemoTake(dir.path(), options);
+  REQUIRE(paths.ok());
+  window.resize(size);
+  window.show();
+  window.openPaths({QString::fromStdString(paths->bvh.string())});
+  REQUIRE(processUntil([&] { return window.take() && !window.jobs().isRunning(); }));
 }
 
 } // namespace twh::studio::test

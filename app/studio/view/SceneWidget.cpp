@@ -3,16 +3,11 @@
 #include "app/studio/view/JointPicking.h"
 #include "core/motion/ForwardKinematics.h"
 #include "render/Layout.h"
-#include "render/PaneOverlay.h"
+#include "render/OffscreenRenderer.h"
 
 #include <QFontMetrics>
 #include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
-#include <QOpenGLFunctions>
-#include <QOpenGLPaintDevice>
 #include <QPainter>
-#include <QSurfaceFormat>
 #include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
@@ -25,25 +20,19 @@ constexpr float kOrbitDegreesPerPixel = 0.4f;
 constexpr float kZoomPerNotch = 1.15f;
 } // namespace
 
-SceneWidget::SceneWidget(QWidget* parent)
-    : QOpenGLWidget(parent), renderer_(std::make_unique<render::SceneRenderer>()),
-      fxaa_(std::make_unique<render::FxaaPass>()) {
-  // No multisampling: FXAA over the characters, as export, costs a fraction of it on a
-  // software rasteriser, and lets a still camera's backdrop be copied (render::Backdrop).
-  QSurfaceFormat format;
-  format.setVersion(3, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  setFormat(format);
+SceneWidget::SceneWidget(QWidget* parent) : QWidget(parent) {
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::ClickFocus);
   setMouseTracking(true);
+  // Every pixel is painted from the frame image.
+  setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
-SceneWidget::~SceneWidget() {
-  releaseGL();
-  // The base class destroys the context after this object's members are gone.
-  if (context()) disconnect(context(), nullptr, this, nullptr);
+SceneWidget::~SceneWidget() = default;
+
+void SceneWidget::redraw() {
+  stale_ = true;
+  update();
 }
 
 void SceneWidget::setTake(std::shared_ptr<const LoadedTake> take) {
@@ -78,7 +67,7 @@ void SceneWidget::setTake(std::shared_ptr<const LoadedTake> take) {
   poseCharacters(0);
   adjustment_ = {};
   reframe();
-  update();
+  redraw();
 }
 
 void SceneWidget::setFrame(std::int64_t frame) {
@@ -90,7 +79,7 @@ void SceneWidget::setFrame(std::int64_t frame) {
   if (render::followsPose(preset_) ||
       (!compare_.empty() && compareLayout_ != CompareLayout::Bodies))
     reframe();
-  update();
+  redraw();
 }
 
 void SceneWidget::poseCharacters(std::int64_t frame) {
@@ -109,7 +98,7 @@ void SceneWidget::poseCharacters(std::int64_t frame) {
 
 void SceneWidget::setGhosts(std::vector<ModelMotion> ghosts) {
   ghosts_ = std::move(ghosts);
-  update();
+  redraw();
 }
 
 void SceneWidget::setComparePanes(std::vector<ModelMotion> panes) {
@@ -117,43 +106,43 @@ void SceneWidget::setComparePanes(std::vector<ModelMotion> panes) {
   if (panes.empty() != compare_.empty()) adjustment_ = {};
   compare_ = std::move(panes);
   reframe();
-  update();
+  redraw();
 }
 
 void SceneWidget::setCompareLayout(CompareLayout layout) {
   compareLayout_ = layout;
   adjustment_ = {};
   reframe();
-  update();
+  redraw();
 }
 
 void SceneWidget::setReferenceGhost(bool on) {
   referenceGhost_ = on;
-  update();
+  redraw();
 }
 
 void SceneWidget::setStabilised(bool on) {
   options_.stabilised = on;
   reframe();
-  update();
+  redraw();
 }
 
 void SceneWidget::setAnnotationLabels(QStringList lines) {
   if (lines == annotationLabels_) return;
   annotationLabels_ = std::move(lines);
-  update();
+  update(); // painted over the frame image, which stays
 }
 
 void SceneWidget::setPreset(render::CameraPreset preset) {
   preset_ = preset;
   adjustment_ = {};
   reframe();
-  update();
+  redraw();
 }
 
 void SceneWidget::setDrawMode(render::DrawMode mode) {
   scene_.mode = mode;
-  update();
+  redraw();
 }
 
 std::vector<render::FrameView> SceneWidget::presetViews() const {
@@ -215,89 +204,78 @@ render::Camera SceneWidget::camera() const {
   return all.empty() ? render::Camera{} : all.front().camera;
 }
 
-void SceneWidget::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &SceneWidget::releaseGL,
-          Qt::UniqueConnection);
-  QOpenGLFunctions* gl = context()->functions();
-  glDescription_ = QStringLiteral("%1, %2").arg(
-      QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER))),
-      QString::fromLatin1(reinterpret_cast<const char*>(gl->glGetString(GL_VERSION))));
-  auto ready = renderer_->initialize();
-  if (ready) ready = fxaa_->initialize(*context()->extraFunctions());
-  glError_ = ready ? QString() : QString::fromStdString(ready.error().text());
-}
-
-void SceneWidget::resizeGL(int, int) {
+void SceneWidget::resizeEvent(QResizeEvent*) {
   reframe();
+  stale_ = true;
 }
 
-void SceneWidget::releaseGL() {
-  if (!renderer_->initialized()) return;
-  makeCurrent();
-  renderer_->release();
-  fxaa_->release();
-  drawn_.reset();
-  doneCurrent();
+void SceneWidget::setPipelined(bool on) {
+  if (on == pipelined_) return;
+  pipelined_ = on;
+  // The frame in flight is a tick old: draw the current one again, at once.
+  if (!on) redraw();
 }
 
-void SceneWidget::drawFrame(const std::vector<render::Scene>& scenes,
-                            const std::vector<render::FrameView>& views, qreal ratio, int w,
-                            int h) {
-  if (!drawn_ || drawn_->size() != QSize(w, h)) {
-    QOpenGLFramebufferObjectFormat format;
-    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
-    format.setInternalTextureFormat(GL_RGBA8);
-    drawn_ = std::make_unique<QOpenGLFramebufferObject>(QSize(w, h), format);
+bool SceneWidget::ensureRenderer() {
+  if (renderer_) return true;
+  if (!glError_.isEmpty()) return false;
+  // No multisampling: FXAA over the characters, as export, costs a fraction of it on a
+  // software rasteriser, and lets a still camera's backdrop be copied (render::Backdrop).
+  auto made = render::OffscreenRenderer::create(0, true);
+  if (!made) {
+    glError_ = QString::fromStdString(made.error().text());
+    return false;
   }
-  QOpenGLExtraFunctions* gl = context()->extraFunctions();
-  drawn_->bind();
-  gl->glClearColor(0.93f, 0.93f, 0.94f, 1.0f); // between the panes of a grid
-  gl->glClear(GL_COLOR_BUFFER_BIT);
-  std::vector<render::PaneDraw> panes;
-  std::vector<render::FxaaPass::Region> regions;
-  for (const render::FrameView& view : views) {
-    const auto scaled = [ratio](int v) { return int(std::lround(v * ratio)); };
-    const render::Pane p{scaled(view.area.x), scaled(view.area.y), scaled(view.area.width),
-                         scaled(view.area.height)};
-    const render::Scene& scene = scenes[view.scene];
-    panes.push_back({&scene, view.camera, {p.x, h - p.y - p.height, p.width, p.height}});
-    regions.push_back(render::FxaaPass::characterRegion(scene, view.camera, p, h));
-  }
-  renderer_->drawFrame(panes);
-  // The picture as drawn, then the characters' parts smoothed over it. A blit with the
-  // scissor test on is one llvmpipe copies tile by tile.
-  gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  gl->glEnable(GL_SCISSOR_TEST);
-  gl->glScissor(0, 0, w, h);
-  gl->glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl->glDisable(GL_SCISSOR_TEST);
-  gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-  fxaa_->apply(drawn_->texture(), w, h, regions);
+  renderer_ = std::move(made.value());
+  glDescription_ = QString::fromStdString(renderer_->description());
+  return true;
 }
 
-void SceneWidget::paintGL() {
+void SceneWidget::collectSubmitted() {
+  auto image = renderer_->collect();
+  if (!image) {
+    glError_ = QString::fromStdString(image.error().text());
+    return;
+  }
+  frameImage_ = std::move(image.value());
+  frameImage_.setDevicePixelRatio(devicePixelRatioF());
+}
+
+void SceneWidget::drawFrame() {
+  stale_ = false;
+  if (!ensureRenderer()) return;
+  // A frame submitted while pipelined is shown now when still pipelined, and is out of
+  // date otherwise (drawn again below).
+  if (renderer_->inFlight() > 0) collectSubmitted();
   const qreal ratio = devicePixelRatioF();
-  const int w = int(std::lround(width() * ratio));
-  const int h = int(std::lround(height() * ratio));
+  const auto scaled = [ratio](int v) { return int(std::lround(v * ratio)); };
+  std::vector<render::FrameView> drawnViews = views();
+  for (render::FrameView& view : drawnViews)
+    view.area = {scaled(view.area.x), scaled(view.area.y), scaled(view.area.width),
+                 scaled(view.area.height)};
   const std::vector<render::Scene> scenes = paneScenes();
-  const std::vector<render::FrameView> drawnViews = views();
-  if (renderer_->initialized() && glError_.isEmpty()) drawFrame(scenes, drawnViews, ratio, w, h);
+  auto submitted = renderer_->submit(scenes, drawnViews, scaled(width()), scaled(height()));
+  if (!submitted) {
+    glError_ = QString::fromStdString(submitted.error().text());
+    return;
+  }
+  if (!pipelined_) collectSubmitted();
+}
 
-  // A paint device of its own rather than the widget: QWidget::grab() redirects a painter
-  // opened on the widget into its pixmap, under the framebuffer image, so the labels would
-  // be missing from window grabs (--screenshot). This one draws into the GL frame itself.
-  QOpenGLPaintDevice device(QSize(w, h));
-  device.setDevicePixelRatio(ratio);
-  QPainter painter(&device);
-  if (!glError_.isEmpty() || !renderer_->initialized()) {
+void SceneWidget::paintEvent(QPaintEvent*) {
+  const bool fresh = stale_;
+  if (fresh) drawFrame();
+  QPainter painter(this);
+  if (!glError_.isEmpty()) {
     painter.fillRect(rect(), QColor(0x2b, 0x2e, 0x33));
     painter.setPen(QColor(0xff, 0x90, 0x90));
     painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
                      tr("The 3D view cannot draw: %1").arg(glError_));
     return;
   }
-  render::paintViewOverlays(painter, scenes, drawnViews);
+  painter.drawImage(QPoint(0, 0), frameImage_);
   paintAnnotationLabels(painter);
+  if (fresh) emit frameDrawn();
 }
 
 void SceneWidget::paintAnnotationLabels(QPainter& painter) const {
@@ -391,12 +369,12 @@ void SceneWidget::mouseMoveEvent(QMouseEvent* event) {
     hoverAt(now);
     return;
   }
-  update();
+  redraw();
 }
 
 void SceneWidget::wheelEvent(QWheelEvent* event) {
   adjustment_.zoom *= std::pow(kZoomPerNotch, event->angleDelta().y() / 120.0f);
-  update();
+  redraw();
   event->accept();
 }
 

@@ -4,16 +4,18 @@
 #include "app/studio/view/ModelOverlay.h"
 #include "render/CameraPresets.h"
 #include "render/DyadPlacement.h"
-#include "render/FxaaPass.h"
 #include "render/Scene.h"
-#include "render/SceneRenderer.h"
 
-#include <QOpenGLFramebufferObject>
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPoint>
 #include <QStringList>
+#include <QWidget>
 #include <cstdint>
 #include <memory>
+
+namespace twh::render {
+class OffscreenRenderer;
+}
 
 namespace twh::studio {
 
@@ -24,16 +26,16 @@ namespace twh::studio {
 enum class CompareLayout { Hands, HandRows, Bodies };
 
 /// The 3D view: the take's character at the current frame, drawn by the render library's
-/// SceneRenderer. Left drag orbits, right or middle drag pans, the wheel zooms; presets
-/// frame the character (front, side, top, hands, left hand, right hand, follow), and what the
-/// mouse did is kept as an adjustment of the preset while presets that follow the pose
-/// (follow, the hand cameras) move with it. Hovering names the joint under the cursor
-/// (within a few pixels, of either participant) in a tooltip. Drawing follows the screen's
-/// device pixel ratio; labels are painted into the GL frame, so window grabs show them. GL
-/// objects are released when the widget's context goes away (a dock re-parented gets a new
-/// context) and made again on the next initializeGL. A failure to set up GL is shown in the
-/// view, never thrown.
-class SceneWidget : public QOpenGLWidget {
+/// OffscreenRenderer (the path of `twh render` and export) and painted as an image. Left drag
+/// orbits, right or middle drag pans, the wheel zooms; presets frame the character (front, side,
+/// top, hands, left hand, right hand, follow), and what the mouse did is kept as an adjustment of
+/// the preset while presets that follow the pose (follow, the hand cameras) move with it. Hovering
+/// names the joint under the cursor (within a few pixels, of either participant) in a tooltip.
+/// Drawing follows the screen's device pixel ratio. The widget is a plain raster one: a
+/// QOpenGLWidget makes Qt compose the whole window through OpenGL on every frame, which on a
+/// software rasteriser costs more than drawing the scene. The renderer's context is made on the
+/// first paint; a failure to make it is shown in the view, never thrown.
+class SceneWidget : public QWidget {
   Q_OBJECT
 
 public:
@@ -72,15 +74,20 @@ public:
   QString hoveredJoint() const { return hoveredJoint_; }
   /// Whose joint that is: the index in scene().characters (1: the partner); -1 for none.
   int hoveredCharacter() const { return hoveredCharacter_; }
-  /// "renderer, version" of the view's OpenGL context, empty before it is made.
+  /// "vendor, renderer, version" of the view's OpenGL context, empty before it is made.
   QString glDescription() const { return glDescription_; }
-  /// The GL set-up error, empty when drawing works.
+  /// The GL set-up or drawing error, empty when drawing works.
   QString glError() const { return glError_; }
+  /// The last frame drawn (without the annotation labels), in device pixels.
+  const QImage& frameImage() const { return frameImage_; }
+  bool pipelined() const { return pipelined_; }
 
 signals:
   /// The mouse moved onto another joint: its name, marked "(partner)" for the partner's
   /// (empty: off every joint).
   void hoveredJointChanged(const QString& label);
+  /// A new picture was drawn and shown (not a repaint of the last one).
+  void frameDrawn();
 
 public slots:
   void setFrame(std::int64_t frame);
@@ -90,18 +97,23 @@ public slots:
   void setCompareLayout(CompareLayout layout);
   void setReferenceGhost(bool on);
   void setDrawMode(render::DrawMode mode);
+  /// While on (during playback), each paint shows the frame drawn at the paint before and
+  /// starts drawing the current one, so the rasteriser works while the window paints and
+  /// the next tick comes; the picture is one tick behind the clock. Off draws and shows
+  /// the current frame in the same paint.
+  void setPipelined(bool on);
 
 protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  void resizeEvent(QResizeEvent* event) override;
+  void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void leaveEvent(QEvent* event) override;
 
 private:
-  void releaseGL();
+  /// Marks the picture out of date and schedules a paint.
+  void redraw();
   /// The preset's views of every pane at the current frame, before the adjustment.
   std::vector<render::FrameView> presetViews() const;
   /// Computes the views again (after a change of preset, size, panes or, for presets that
@@ -113,17 +125,21 @@ private:
   void hoverAt(QPoint at);
   /// Poses the take's character and its partner's at `frame` (each clamped to its motion).
   void poseCharacters(std::int64_t frame);
-  /// Draws the views into drawn_ and from it into the widget's framebuffer.
-  void drawFrame(const std::vector<render::Scene>& scenes,
-                 const std::vector<render::FrameView>& views, qreal ratio, int w, int h);
+  /// Draws the current frame into frameImage_ (at the device pixel ratio); pipelined, it
+  /// puts the frame submitted before there and submits the current one.
+  void drawFrame();
+  /// Makes the renderer on first use; false (with glError_ set) when it cannot be made.
+  bool ensureRenderer();
+  /// The frame submitted last, into frameImage_.
+  void collectSubmitted();
   /// The annotation labels in a box at the top right.
   void paintAnnotationLabels(QPainter& painter) const;
 
   std::shared_ptr<const LoadedTake> take_;
-  std::unique_ptr<render::SceneRenderer> renderer_;
-  /// The frame is drawn here, then copied into the widget with its characters smoothed.
-  std::unique_ptr<QOpenGLFramebufferObject> drawn_;
-  std::unique_ptr<render::FxaaPass> fxaa_;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  QImage frameImage_;
+  bool stale_ = true; ///< frameImage_ no longer shows the current state
+  bool pipelined_ = false;
   render::Scene scene_;
   render::CameraPreset preset_ = render::CameraPreset::Front;
   render::CameraOptions options_;

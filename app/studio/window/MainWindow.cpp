@@ -81,6 +81,7 @@ MainWindow::MainWindow(StudioEnvironment environment, QWidget* parent)
       status_->setAudioMode(tr("Silent: audio device failed"),
                             tr("The audio output refused to play; time runs on the wall clock"));
   });
+  connect(&transport_, &Transport::playingChanged, viewport_, &SceneWidget::setPipelined);
   connect(&transport_, &Transport::speedChanged, status_, &PlaybackStatus::setSpeed);
   connect(&transport_, &Transport::speedChanged, this, [this](double speed, int) {
     for (QAction* action : speedGroup_->actions())

@@ -159,7 +159,7 @@ TEST_CASE("compare mode shows four labelled panes and the error table has number
   window.transport().seek(21.0);
   REQUIRE(processUntil([&] { return window.viewport().views().size() == 8; }));
   const std::vector<twh::render::FrameView> views = window.viewport().views();
-  const QImage picture = window.viewport().grabFramebuffer();
+  const QImage picture = window.viewport().frameImage();
   const qreal ratio = window.viewport().devicePixelRatioF();
   const auto pixel = [&](const twh::render::FrameView& view, int x, int y) {
     return picture.pixel(int((view.area.x + x) * ratio), int((view.area.y + y) * ratio));

@@ -26,14 +26,7 @@ struct OpenDemo {
   TempDir dir;
   MainWindow window;
   explicit OpenDemo(const std::string& name) : dir(name), window(environmentIn(dir)) {
-    twh::DemoTakeOptions options;
-    options.seconds = 4.0;
-    const auto paths = twh::writeDemoTake(dir.path(), options);
-    REQUIRE(paths.ok());
-    window.resize(1400, 900);
-    window.show();
-    window.openPaths({QString::fromStdString(paths->bvh.string())});
-    REQUIRE(processUntil([&] { return window.take() && !window.jobs().isRunning(); }));
+    twh::studio::test::openDemoIn(window, dir);
   }
 };
 

@@ -1,9 +1,0 @@
-#version 330 core
-// One triangle covering the viewport, from gl_VertexID, with texture coordinates.
-out vec2 vUv;
-
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  vUv = corner;
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
