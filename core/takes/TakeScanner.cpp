@@ -431,6 +431,10 @@ private:
 
 } // namespace
 
+FingerCapture fingersFromFileName(const fs::path& bvh) {
+  return fingersFromName(readName(bvh));
+}
+
 fs::path pairingFolder(fs::path dir) {
   while (dir.has_filename() && std::find(kLayoutFolders.begin(), kLayoutFolders.end(),
                                          lower(dir.filename().string())) != kLayoutFolders.end())

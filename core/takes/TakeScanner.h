@@ -67,6 +67,10 @@ Result<TakeScan> scanTakes(const std::filesystem::path& folder, const TakeScanLi
 /// the file as a scan of the whole corpus does.
 std::filesystem::path pairingFolder(std::filesystem::path dir);
 
+/// What a BVH's file name says of its fingers (hasFingers / noFingers, any case, as a
+/// scan reads it; metadata.csv is not looked at).
+FingerCapture fingersFromFileName(const std::filesystem::path& bvh);
+
 /// "TWH", "GENEA2023", "GENEA2022" or "Stem".
 const char* schemeName(TakeScheme scheme);
 

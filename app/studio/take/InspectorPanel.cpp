@@ -1,5 +1,6 @@
 #include "app/studio/take/InspectorPanel.h"
 
+#include "app/studio/take/TakeSummary.h"
 #include "app/studio/timeline/TimeFormat.h"
 
 #include <QFormLayout>
@@ -95,12 +96,8 @@ void InspectorPanel::setTake(std::shared_ptr<const LoadedTake> take) {
   addFact(tr("Duration"), QString::fromStdString(formatTime(motion.durationSeconds())));
   addFact(tr("Joints"), QString::number(skeleton.jointCount()));
   addFact(tr("Channels"), QString::number(skeleton.channelCount));
-  addFact(tr("Fingers"), !take_->fingers.present() ? tr("no finger joints")
-                         : take_->fingers.hasFingers()
-                             ? tr("captured (%1 finger joints, range %2°)")
-                                   .arg(take_->fingers.jointCount)
-                                   .arg(take_->fingers.rangeDegrees, 0, 'f', 1)
-                             : tr("fixed pose (%1 finger joints)").arg(take_->fingers.jointCount));
+  addFact(tr("Fingers"), QString::fromStdString(
+                             fingerVerdict(take_->files.namedFingers, take_->fingers).sentence));
   std::string lacks;
   for (const std::string& part : take_->roles.missingParts())
     lacks += (lacks.empty() ? "" : ", ") + part;

@@ -31,6 +31,8 @@ Result<std::shared_ptr<const LoadedTake>> loadTake(const TakeFiles& files,
   take->roles = std::move(roles.value());
   take->floor = groundHeight(take->motion, take->roles);
   take->fingers = detectFingers(take->motion, take->roles);
+  if (take->files.namedFingers == FingerCapture::Unknown)
+    take->files.namedFingers = fingersFromFileName(files.bvh);
   if (files.partnerBvh) {
     if (!progress(30, "Reading the partner's motion")) return cancelled;
     auto partner = readBvh(*files.partnerBvh, readOptions);

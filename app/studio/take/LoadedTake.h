@@ -6,6 +6,7 @@
 #include "core/features/FeatureTrack.h"
 #include "core/motion/FingerDetection.h"
 #include "core/motion/Motion.h"
+#include "core/takes/TakeScanner.h"
 #include "core/takes/Transcript.h"
 
 #include <filesystem>
@@ -27,6 +28,9 @@ struct TakeFiles {
   std::optional<std::filesystem::path> partnerBvh;
   /// A roles file for the take's skeleton (`--roles`); else `<bvh>.roles.json` if it exists.
   std::optional<std::filesystem::path> roles;
+  /// What a scan read of the fingers from the file name or metadata.csv; loadTake reads the
+  /// file name when this is Unknown.
+  FingerCapture namedFingers = FingerCapture::Unknown;
 };
 
 /// Everything the studio shows of an open take, immutable once loaded and shared between
@@ -35,9 +39,9 @@ struct TakeFiles {
 struct LoadedTake {
   TakeFiles files;
   Motion motion;
-  SkeletonRoles roles; ///< what each joint of motion.skeleton is
-  double floor = 0.0;  ///< ground height from the feet over the take (groundHeight)
-  FingerStatus fingers;
+  SkeletonRoles roles;  ///< what each joint of motion.skeleton is
+  double floor = 0.0;   ///< ground height from the feet over the take (groundHeight)
+  FingerStatus fingers; ///< what the motion's finger channels do
   std::shared_ptr<const Audio> audio;
   std::optional<FeatureTrack> features; ///< 100 frames a second, from the audio
   WaveformPyramid waveform;             ///< over audio->samples

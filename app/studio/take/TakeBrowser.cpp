@@ -15,24 +15,13 @@ enum Column { kName, kDuration, kParticipants, kFingers, kAudio, kColumnCount };
 constexpr int kTakeRole = Qt::UserRole;            ///< index into scan.takes
 constexpr int kParticipantRole = Qt::UserRole + 1; ///< index into participants, -1 for a take
 
-QString fingersText(FingerCapture fingers) {
-  switch (fingers) {
-  case FingerCapture::Included:
-    return QStringLiteral("yes");
-  case FingerCapture::Excluded:
-    return QStringLiteral("no");
-  case FingerCapture::Unknown:
-    break;
-  }
-  return QStringLiteral("?");
-}
-
-QString takeFingers(const Take& take) {
-  QStringList values;
-  for (const TakeParticipant& p : take.participants)
-    values << fingersText(p.fingers);
-  values.removeDuplicates();
-  return values.join(QStringLiteral("/"));
+// A dyadic take's row: its participants' words, once each ("yes", "yes/moving").
+void joinChildFingers(QTreeWidgetItem* take, int column) {
+  QStringList words;
+  for (int c = 0; c < take->childCount(); ++c)
+    words << take->child(c)->text(column);
+  words.removeDuplicates();
+  take->setText(column, words.join(QStringLiteral("/")));
 }
 
 QString takeAudio(const Take& take) {
@@ -81,7 +70,7 @@ void TakeBrowser::setSummary(const FolderSummary& summary) {
     item->setText(kDuration, duration ? QString::fromStdString(formatTime(*duration)).chopped(4)
                                       : QStringLiteral("?"));
     item->setText(kParticipants, QString::number(take.participants.size()));
-    item->setText(kFingers, takeFingers(take));
+    if (take.participants.size() == 1) showFingers(item, take.participants.front());
     item->setText(kAudio, takeAudio(take));
     item->setToolTip(kName, QString::fromStdString(take.participants.front().bvh.string()));
     item->setData(kName, kTakeRole, int(t));
@@ -91,12 +80,13 @@ void TakeBrowser::setSummary(const FolderSummary& summary) {
       const TakeParticipant& participant = take.participants[p];
       auto* child = new QTreeWidgetItem(item);
       child->setText(kName, QString::fromStdString(participant.role));
-      child->setText(kFingers, fingersText(participant.fingers));
+      showFingers(child, participant);
       child->setText(kAudio, participant.wav ? QStringLiteral("yes") : QStringLiteral("no"));
       child->setToolTip(kName, QString::fromStdString(participant.bvh.string()));
       child->setData(kName, kTakeRole, int(t));
       child->setData(kName, kParticipantRole, int(p));
     }
+    joinChildFingers(item, kFingers);
   }
   unpaired_ = int(scan.unpaired.size());
   if (unpaired_ > 0) {
@@ -118,17 +108,30 @@ void TakeBrowser::setSummary(const FolderSummary& summary) {
   }
 }
 
-void TakeBrowser::setCurrent(const std::filesystem::path& bvh) {
+void TakeBrowser::setCurrent(const std::filesystem::path& bvh, const FingerStatus& fingers) {
+  openedFingers_[bvh] = fingers;
   for (QTreeWidgetItemIterator it(tree_); *it; ++it) {
     const bool open = (*it)->toolTip(kName) == QString::fromStdString(bvh.string());
     QFont font = (*it)->font(kName);
     font.setBold(open);
     (*it)->setFont(kName, font);
-    if (open) {
-      tree_->setCurrentItem(*it);
-      tree_->scrollToItem(*it);
-    }
+    if (!open) continue;
+    tree_->setCurrentItem(*it);
+    tree_->scrollToItem(*it);
+    const Take& take = summary_.scan.takes.at(std::size_t((*it)->data(kName, kTakeRole).toInt()));
+    const int participant = std::max(0, (*it)->data(kName, kParticipantRole).toInt());
+    showFingers(*it, take.participants.at(std::size_t(participant)));
+    if ((*it)->parent()) joinChildFingers((*it)->parent(), kFingers);
   }
+}
+
+void TakeBrowser::showFingers(QTreeWidgetItem* item, const TakeParticipant& participant) const {
+  const auto opened = openedFingers_.find(participant.bvh);
+  const FingerVerdict verdict = fingerVerdict(
+      participant.fingers,
+      opened == openedFingers_.end() ? std::nullopt : std::optional<FingerStatus>(opened->second));
+  item->setText(kFingers, QString::fromStdString(verdict.word));
+  item->setToolTip(kFingers, QString::fromStdString(verdict.sentence));
 }
 
 int TakeBrowser::takeRowCount() const {
@@ -137,7 +140,8 @@ int TakeBrowser::takeRowCount() const {
 
 TakeFiles participantFiles(const Take& take, std::size_t index) {
   const TakeParticipant& participant = take.participants.at(index);
-  TakeFiles files{take.name, participant.bvh, participant.wav, participant.tsv, {}, {}};
+  TakeFiles files{take.name, participant.bvh,    participant.wav, participant.tsv, {},
+                  {},        participant.fingers};
   if (take.participants.size() > 1) files.name += " (" + participant.role + ")";
   if (take.participants.size() == 2) files.partnerBvh = take.participants.at(1 - index).bvh;
   return files;

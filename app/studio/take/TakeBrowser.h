@@ -4,6 +4,8 @@
 #include "app/studio/take/TakeSummary.h"
 
 #include <QWidget>
+#include <filesystem>
+#include <map>
 
 class QLabel;
 class QTreeWidget;
@@ -28,8 +30,10 @@ public:
   void setSummary(const FolderSummary& summary);
   /// The folder listed (empty: none yet).
   const std::filesystem::path& folder() const { return summary_.folder; }
-  /// Marks the row of the open BVH in bold and makes it the current, selected row.
-  void setCurrent(const std::filesystem::path& bvh);
+  /// Marks the row of the open BVH in bold and makes it the current, selected row; its
+  /// Fingers column then says what the motion's fingers do (`fingers`, as loaded), as the
+  /// Inspector does, and keeps saying it while the folder stays listed.
+  void setCurrent(const std::filesystem::path& bvh, const FingerStatus& fingers);
   int takeRowCount() const;
   int unpairedCount() const { return unpaired_; }
   const QTreeWidget& tree() const { return *tree_; }
@@ -39,10 +43,14 @@ signals:
 
 private:
   void activate(QTreeWidgetItem* item);
+  /// The Fingers column and its tooltip of a participant's row.
+  void showFingers(QTreeWidgetItem* item, const TakeParticipant& participant) const;
 
   QLabel* folderLabel_;
   QTreeWidget* tree_;
   FolderSummary summary_;
+  /// What the fingers of each BVH opened from this browser do.
+  std::map<std::filesystem::path, FingerStatus> openedFingers_;
   int unpaired_ = 0;
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -52,6 +53,44 @@ std::optional<double> bvhHeaderDuration(const std::filesystem::path& bvh) {
     return motionInfo.durationSeconds();
   }
   return std::nullopt;
+}
+
+FingerVerdict fingerVerdict(FingerCapture named, const std::optional<FingerStatus>& motion) {
+  if (!motion) {
+    switch (named) {
+    case FingerCapture::Included:
+      return {"yes", "finger capture, as the file name or metadata.csv says"};
+    case FingerCapture::Excluded:
+      return {"no", "no finger capture, as the file name or metadata.csv says"};
+    case FingerCapture::Unknown:
+      break;
+    }
+    return {"?", "neither the file name nor metadata.csv says; open the take to see its motion"};
+  }
+  const std::string joints = std::to_string(motion->jointCount) + " finger joints";
+  if (!motion->present()) return {"none", "no finger joints"};
+  if (motion->hasFingers()) {
+    char range[32];
+    std::snprintf(range, sizeof range, "%.1f", motion->rangeDegrees);
+    const std::string moving = joints + ", range " + range + "\u00b0";
+    switch (named) {
+    case FingerCapture::Included:
+      return {"yes", "captured (" + moving + ")"};
+    case FingerCapture::Excluded:
+      return {"moving", "moving (" + moving +
+                            "), though the file name or metadata.csv says no finger capture: "
+                            "synthesized or edited?"};
+    case FingerCapture::Unknown:
+      break;
+    }
+    return {"moving", "moving (" + moving +
+                          "); neither the file name nor metadata.csv says whether they were "
+                          "captured"};
+  }
+  if (named == FingerCapture::Included)
+    return {"fixed", "fixed pose (" + joints +
+                         "), though the file name or metadata.csv says finger capture"};
+  return {named == FingerCapture::Excluded ? "no" : "fixed", "fixed pose (" + joints + ")"};
 }
 
 } // namespace twh::studio

@@ -432,7 +432,7 @@ void MainWindow::showTake(std::shared_ptr<const LoadedTake> take) {
   inspector_->setTake(take_);
   viewport_->setTake(take_);
   models_->setTake(take_);
-  browser_->setCurrent(take_->files.bvh);
+  browser_->setCurrent(take_->files.bvh, take_->fingers);
   status_->setFps(motion.fps());
   updateTimeDisplay(0.0);
   setWindowTitle(tr("%1 - TWH Studio").arg(QString::fromStdString(take_->files.name)));

@@ -43,7 +43,7 @@ TakeFiles pairedFiles(const fs::path& bvh) {
           return files;
         }
   }
-  return TakeFiles{bvh.stem().string(), bvh, {}, {}, {}, {}};
+  return TakeFiles{bvh.stem().string(), bvh, {}, {}, {}, {}, FingerCapture::Unknown};
 }
 
 FolderSummary summarizeFolder(const fs::path& folder, JobControl& control) {
@@ -97,7 +97,13 @@ void MainWindow::openPaths(const QStringList& paths) {
   if (!bvh.isEmpty() && audio.isEmpty() && transcript.isEmpty()) {
     openMotionFile(bvh);
   } else if (!bvh.isEmpty()) {
-    TakeFiles files{QFileInfo(bvh).completeBaseName().toStdString(), absolute(bvh), {}, {}, {}, {}};
+    TakeFiles files{QFileInfo(bvh).completeBaseName().toStdString(),
+                    absolute(bvh),
+                    {},
+                    {},
+                    {},
+                    {},
+                    FingerCapture::Unknown};
     if (!audio.isEmpty()) files.wav = absolute(audio);
     if (!transcript.isEmpty()) files.tsv = absolute(transcript);
     openTake(files);
@@ -175,7 +181,7 @@ void MainWindow::openFolder(const QString& path, bool remember) {
       [folder, summary](JobControl& control) { *summary = summarizeFolder(folder, control); },
       [this, path, summary, remember] {
         browser_->setSummary(*summary);
-        if (take_) browser_->setCurrent(take_->files.bvh);
+        if (take_) browser_->setCurrent(take_->files.bvh, take_->fingers);
         browserDock_->show();
         browserDock_->raise();
         if (remember) addRecent(QFileInfo(path).absoluteFilePath());
@@ -197,7 +203,7 @@ void MainWindow::openDemoTake() {
   if (fs::exists(paths.bvh) && fs::exists(paths.wav)) {
     openFolder(QString::fromStdString(dir.string()), false);
     openTake(TakeFiles{tr("Demo take").toStdString(), paths.bvh, paths.wav, std::nullopt,
-                       std::nullopt, std::nullopt});
+                       std::nullopt, std::nullopt, FingerCapture::Unknown});
     return;
   }
   auto written = std::make_shared<Result<DemoTakePaths>>(Error{});
@@ -223,7 +229,8 @@ void MainWindow::openDemoTake() {
         }
         openFolder(QString::fromStdString(written->value().bvh.parent_path().string()), false);
         openTake(TakeFiles{tr("Demo take").toStdString(), written->value().bvh,
-                           written->value().wav, std::nullopt, std::nullopt, std::nullopt});
+                           written->value().wav, std::nullopt, std::nullopt, std::nullopt,
+                           FingerCapture::Unknown});
       });
 }
 

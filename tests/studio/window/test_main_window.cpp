@@ -174,7 +174,9 @@ TEST_CASE("a take of another naming family shows its fingers and roles, which a 
   window.show();
   window.openPaths({QString::fromStdString(bvh.string())});
   REQUIRE(waitForTake(window));
-  CHECK(window.inspector().fact("Fingers").startsWith("captured (30 finger joints"));
+  // Moving fingers, but nothing in the name says they were captured.
+  CHECK(window.inspector().fact("Fingers").startsWith("moving (30 finger joints"));
+  CHECK(window.inspector().fact("Fingers").contains("neither the file name nor metadata.csv"));
   // Biovision's LeftShoulder is the upper arm: its collar comes before it.
   CHECK(window.inspector().jointRole("LeftShoulder").toStdString() == "upper_arm, left");
   CHECK(window.inspector().jointRole("LeftFinger01").toStdString() == "finger: thumb 2, left");
@@ -236,6 +238,58 @@ TEST_CASE("a folder lists its takes and unpaired files and opens its first take"
   CHECK(window.browser().tree().topLevelItem(1)->text(3) == "no");
   CHECK(window.take()->files.name == "take1");
   REQUIRE(window.take()->audio);
+}
+
+TEST_CASE("the browser's Fingers column agrees with the Inspector once a take is opened",
+          "[window]") {
+  // Moving fingers are called captured only when the name says so.
+  test::studioApp();
+  TempDir dir("fingers-column");
+  twh::DemoTakeOptions options;
+  options.seconds = 3.0;
+  const auto demo = twh::writeDemoTake(dir.path(), options);
+  REQUIRE(demo.ok());
+  // A model's output saved beside it (the name says nothing), and one saved under a
+  // noFingers name: both move their fingers.
+  fs::copy_file(demo->bvh, dir.path() / "synth_tcn.bvh");
+  fs::copy_file(demo->bvh, dir.path() / "take2_noFingers_deep5_scale_local.bvh");
+  MainWindow window(environmentIn(dir));
+  window.show();
+  window.openFolder(QString::fromStdString(dir.path().string()));
+  REQUIRE(processUntil([&] { return window.take() && !window.folderJobs().isRunning(); }));
+  const QTreeWidget& tree = window.browser().tree();
+  REQUIRE(tree.topLevelItemCount() == 3);
+  std::map<QString, const QTreeWidgetItem*> rows;
+  for (int i = 0; i < tree.topLevelItemCount(); ++i)
+    rows[tree.topLevelItem(i)->text(0)] = tree.topLevelItem(i);
+  REQUIRE(rows.count("synth_tcn") == 1);
+  // The folder opens its first take, synth_tcn: the name says nothing, the motion moves.
+  REQUIRE(window.take()->files.bvh.filename() == "synth_tcn.bvh");
+  CHECK(rows["synth_tcn"]->text(3) == "moving");
+  CHECK(window.inspector().fact("Fingers").startsWith("moving ("));
+  CHECK(window.inspector().fact("Fingers") == rows["synth_tcn"]->toolTip(3));
+  // The others by their names until opened.
+  CHECK(rows["take1"]->text(3) == "yes");
+  CHECK(rows["take1"]->toolTip(3).contains("as the file name or metadata.csv says"));
+  CHECK(rows["take2"]->text(3) == "no");
+
+  window.openPaths({QString::fromStdString(demo->bvh.string())});
+  REQUIRE(processUntil([&] {
+    return window.take() && window.take()->files.name == "take1" && !window.jobs().isRunning();
+  }));
+  CHECK(rows["take1"]->text(3) == "yes");
+  CHECK(rows["take1"]->toolTip(3).startsWith("captured ("));
+  CHECK(window.inspector().fact("Fingers") == rows["take1"]->toolTip(3));
+
+  window.openPaths(
+      {QString::fromStdString((dir.path() / "take2_noFingers_deep5_scale_local.bvh").string())});
+  REQUIRE(processUntil([&] {
+    return window.take() && window.take()->files.name == "take2" && !window.jobs().isRunning();
+  }));
+  CHECK(rows["take2"]->text(3) == "moving");
+  CHECK(window.inspector().fact("Fingers").contains("says no finger capture"));
+  // What was seen stays on the rows the folder lists.
+  CHECK(rows["synth_tcn"]->text(3) == "moving");
 }
 
 TEST_CASE("a GENEA main-agent BVH opened as a file pairs its interlocutor, as its folder does, "
