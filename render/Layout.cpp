@@ -32,4 +32,11 @@ std::vector<Pane> gridPanes(int rows, int columns, int width, int height, int ga
   return panes;
 }
 
+Pane insetPane(const Pane& area) {
+  constexpr double kInsetFraction = 0.34;
+  const int w = std::max(1, int(area.width * kInsetFraction));
+  const int h = std::max(1, int(area.height * kInsetFraction));
+  return {area.x + area.width - w, area.y + area.height - h, w, h};
+}
+
 } // namespace twh::render

@@ -27,5 +27,8 @@ struct Pane {
 std::vector<Pane> layoutPanes(Layout layout, int width, int height, int gap = 2);
 /// `rows` x `columns` equal panes of a width x height image, the same way.
 std::vector<Pane> gridPanes(int rows, int columns, int width, int height, int gap = 2);
+/// The picture-in-picture corner of a pane (bottom right, a third of each side) where the
+/// hands inset of a body view goes.
+Pane insetPane(const Pane& area);
 
 } // namespace twh::render

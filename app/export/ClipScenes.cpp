@@ -16,8 +16,6 @@ namespace {
 
 /// Poses of the take the fixed cameras frame: enough to cover where the body goes.
 constexpr std::size_t kFramingPoses = 24;
-/// The hands inset: this fraction of its pane's width and height, at the bottom right.
-constexpr double kInsetFraction = 0.34;
 
 /// "tcn-small, 7.3 deg over the clip": what tells a model's pane apart.
 std::string modelPaneLabel(const std::string& label, const Motion& model, const Motion& take) {
@@ -93,15 +91,9 @@ Result<ClipScenes> ClipScenes::build(const ExportInput& input, const ExportSetti
     out.panes_.push_back(std::move(pane));
   }
   if (settings.handsInset)
-    for (std::size_t i = 0; i < count; ++i) {
-      const render::Pane& area = areas[i];
-      const int w = int(area.width * kInsetFraction), h = int(area.height * kInsetFraction);
-      out.panes_.push_back({{area.x + area.width - w, area.y + area.height - h, w, h},
-                            render::CameraPreset::Hands,
-                            out.panes_[i].scene,
-                            "",
-                            {}});
-    }
+    for (std::size_t i = 0; i < count; ++i)
+      out.panes_.push_back(
+          {render::insetPane(areas[i]), render::CameraPreset::Hands, out.panes_[i].scene, "", {}});
 
   render::Scene framing;
   const std::size_t step = std::max<std::size_t>(1, range.frames / kFramingPoses);

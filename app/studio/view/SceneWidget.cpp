@@ -17,6 +17,12 @@ namespace twh::studio {
 
 namespace {
 constexpr float kOrbitDegreesPerPixel = 0.4f;
+
+bool isHandPreset(render::CameraPreset preset) {
+  return preset == render::CameraPreset::LeftHand || preset == render::CameraPreset::RightHand ||
+         preset == render::CameraPreset::Hands;
+}
+
 constexpr float kZoomPerNotch = 1.15f;
 } // namespace
 
@@ -127,6 +133,11 @@ void SceneWidget::setStabilised(bool on) {
   redraw();
 }
 
+void SceneWidget::setHandsInset(bool on) {
+  handsInset_ = on;
+  redraw();
+}
+
 void SceneWidget::setAnnotationLabels(QStringList lines) {
   if (lines == annotationLabels_) return;
   annotationLabels_ = std::move(lines);
@@ -147,9 +158,7 @@ void SceneWidget::setDrawMode(render::DrawMode mode) {
 
 std::vector<render::FrameView> SceneWidget::presetViews() const {
   const int w = std::max(width(), 1), h = std::max(height(), 1);
-  if (compare_.empty()) {
-    return render::presetViews(preset_, scene_, {0, 0, w, h}, options_);
-  }
+  if (compare_.empty()) return render::presetViews(preset_, scene_, {0, 0, w, h}, options_);
   // Every pane shows the same person (the models change only the fingers), so cameras
   // framed on the captured character, without the partner, serve all and keep them in step.
   render::Scene framed = scene_;
@@ -171,9 +180,7 @@ std::vector<render::FrameView> SceneWidget::presetViews() const {
     }
     return views;
   }
-  const bool handPreset = preset_ == render::CameraPreset::LeftHand ||
-                          preset_ == render::CameraPreset::RightHand ||
-                          preset_ == render::CameraPreset::Hands;
+  const bool handPreset = isHandPreset(preset_);
   const render::CameraPreset preset = compareLayout_ == CompareLayout::Hands
                                           ? (handPreset ? preset_ : render::CameraPreset::Hands)
                                       : handPreset ? render::CameraPreset::Front
@@ -196,6 +203,20 @@ std::vector<render::FrameView> SceneWidget::views() const {
     // A moved camera is no longer the preset's: say so rather than name the preset.
     if (compare_.empty() && adjustment_.moved()) view.label = "custom";
   }
+  const bool bodies =
+      compare_.empty() ? !isHandPreset(preset_) : compareLayout_ == CompareLayout::Bodies;
+  if (!handsInset_ || !bodies) return views;
+  // The inset follows the hands at every frame, whatever the body view's camera does.
+  render::Scene framed = scene_;
+  framed.characters.resize(std::min<std::size_t>(framed.characters.size(), 1));
+  const std::size_t bodyViews = views.size();
+  for (std::size_t i = 0; i < bodyViews; ++i)
+    for (render::FrameView inset : render::presetViews(
+             render::CameraPreset::Hands, framed, render::insetPane(views[i].area), options_)) {
+      inset.label.clear();
+      inset.scene = views[i].scene;
+      views.push_back(std::move(inset));
+    }
   return views;
 }
 

@@ -52,6 +52,9 @@ public:
   std::vector<render::FrameView> views() const;
   render::CameraPreset preset() const { return preset_; }
   bool stabilised() const { return options_.stabilised; }
+  /// Whether body views (the single view's front, side, top and follow, and compare's
+  /// bodies) show both hands in their bottom right corner.
+  bool handsInset() const { return handsInset_; }
   /// Whether the mouse has moved the camera away from the preset's.
   bool cameraAdjusted() const { return adjustment_.moved(); }
   const render::Scene& scene() const { return scene_; }
@@ -94,6 +97,7 @@ public slots:
   /// Frames the view with `preset`, forgetting what the mouse did.
   void setPreset(render::CameraPreset preset);
   void setStabilised(bool on);
+  void setHandsInset(bool on);
   void setCompareLayout(CompareLayout layout);
   void setReferenceGhost(bool on);
   void setDrawMode(render::DrawMode mode);
@@ -151,6 +155,7 @@ private:
   std::vector<ModelMotion> compare_;
   CompareLayout compareLayout_ = CompareLayout::Hands;
   bool referenceGhost_ = true;
+  bool handsInset_ = false;
   QStringList annotationLabels_;
   QString hoveredJoint_;
   int hoveredCharacter_ = -1;

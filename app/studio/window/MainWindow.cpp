@@ -291,6 +291,11 @@ void MainWindow::createMenus() {
   stabilise->setCheckable(true);
   stabilise->setShortcut(QKeySequence(Qt::Key_W));
   addAction(stabilise);
+  auto* inset = cameras->addAction(tr("Hands &Inset in Body Views"), this,
+                                   [this](bool on) { viewport_->setHandsInset(on); });
+  inset->setCheckable(true);
+  inset->setShortcut(QKeySequence(Qt::Key_H));
+  addAction(inset);
   QMenu* modes = view->addMenu(tr("&Draw"));
   auto* modeGroup = new QActionGroup(this);
   const std::pair<QString, render::DrawMode> drawModes[] = {

@@ -4,10 +4,12 @@
 #include "app/studio/view/SceneWidget.h"
 #include "app/studio/window/MainWindow.h"
 #include "app/studio/window/PlaybackBenchmark.h"
+#include "render/Layout.h"
 #include "tests/studio/StudioTestApp.h"
 
 #include <QImage>
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <optional>
 
 using namespace twh::studio;
@@ -116,4 +118,50 @@ TEST_CASE("without an OpenGL context the studio opens the take and the 3D view s
   CHECK(window.timeline().playhead() > 0.0);
   const QImage grab = window.grab().toImage();
   CHECK_FALSE(grab.isNull());
+}
+
+TEST_CASE("the hands inset shows both hands in the corner of a body view and leaves the rest "
+          "of the view alone") {
+  studioApp();
+  TempDir dir("hands-inset");
+  MainWindow window(environmentIn(dir));
+  openDemoIn(window, dir, {1200, 800});
+  SceneWidget& view = window.viewport();
+  view.setPreset(twh::render::CameraPreset::Front);
+  const QImage plain = drawnAt(view, 120);
+  REQUIRE(view.views().size() == 1);
+
+  view.setHandsInset(true);
+  view.repaint();
+  const QImage inset = view.frameImage();
+  if (const char* keep = std::getenv("TWH_KEEP_PICTURES")) inset.save(QString(keep) + "/inset.png");
+  const std::vector<twh::render::FrameView> views = view.views();
+  REQUIRE(views.size() == 3); // the front view, then each hand in half of the corner
+  const twh::render::Pane corner = twh::render::insetPane(views.front().area);
+  CHECK(views[1].area.y == corner.y);
+  CHECK(views[1].area.x + views[1].area.width <= views[2].area.x);
+  CHECK(views[2].area.x + views[2].area.width == corner.x + corner.width);
+  // Smoothing the body view's edges reads a few pixels into the corner.
+  const int fxaaReach = 6;
+  long changedInside = 0, changedOutside = 0;
+  for (int y = 0; y < plain.height(); ++y)
+    for (int x = 0; x < plain.width(); ++x) {
+      const bool inside = x >= corner.x - fxaaReach && x < corner.x + corner.width &&
+                          y >= corner.y - fxaaReach && y < corner.y + corner.height;
+      (inside ? changedInside : changedOutside) += plain.pixel(x, y) != inset.pixel(x, y);
+    }
+  CHECK(changedOutside == 0);
+  CHECK(changedInside > corner.width * corner.height / 4);
+  // The inset follows the hands; the body view's still camera stays where it was.
+  const QImage later = drawnAt(view, 300);
+  CHECK(view.views().front().camera.position() == views.front().camera.position());
+  CHECK(later.copy(corner.x, corner.y, corner.width, corner.height) !=
+        inset.copy(corner.x, corner.y, corner.width, corner.height));
+
+  view.setHandsInset(false);
+  CHECK(drawnAt(view, 120) == plain);
+  // A hand view is already the hands: no inset there.
+  view.setHandsInset(true);
+  view.setPreset(twh::render::CameraPreset::Hands);
+  CHECK(view.views().size() == 2);
 }
