@@ -22,7 +22,8 @@ constexpr int kWarmUpFrames = 5;
 constexpr std::size_t kFramingPoses = 24;
 
 /// Still: each pane's preset framed once over all the frames, as export does and as a view
-/// whose camera the user leaves alone. Moving: framed on every frame's pose, so that the
+/// whose camera the user leaves alone (the hand cameras, which follow the hands, excepted).
+/// Moving: framed on every frame's pose, so that the
 /// camera moves every frame, as while orbiting or with the follow camera.
 enum class Cameras { Still, Moving };
 
@@ -41,12 +42,13 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
   render::Scene scene;
   scene.characters.push_back({std::move(mesh), {}, render::kBodyColours[0], {}});
   scene.characters.front().ghosts.push_back({{}, render::kGhostColours[0], "seed 2"});
-  std::vector<render::SceneView> views(presets.size());
-  auto frameViews = [&](const render::Scene& framing) {
+  // As export: the hand cameras follow the hands at every frame; the other presets of a
+  // still grid are framed once over the frames drawn.
+  std::vector<std::vector<render::FrameView>> paneViews(presets.size());
+  auto frameViews = [&](const render::Scene& framing, bool followingOnly) {
     for (std::size_t p = 0; p < presets.size(); ++p)
-      views[p] = {
-          render::presetCamera(presets[p], framing, float(panes[p].width) / float(panes[p].height)),
-          std::string(render::cameraPresetName(presets[p]))};
+      if (!followingOnly || render::followsPose(presets[p]))
+        paneViews[p] = render::presetViews(presets[p], framing, panes[p]);
   };
   if (cameras == Cameras::Still) {
     render::Scene framing;
@@ -54,7 +56,7 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
     for (std::size_t i = 0; i < total; i += std::max<std::size_t>(1, total / kFramingPoses))
       framing.characters.push_back(
           {scene.characters.front().mesh, worldPose(motion, i % motion.frameCount), {}, {}});
-    frameViews(framing);
+    frameViews(framing, false);
   }
   std::uint64_t checksum = 0;
   auto collect = [&] {
@@ -73,11 +75,14 @@ std::optional<double> timeFrames(render::OffscreenRenderer& renderer, render::La
     const std::size_t frame = i % motion.frameCount;
     scene.characters.front().pose = worldPose(motion, frame);
     scene.characters.front().ghosts.front().pose = worldPose(ghost, frame);
-    if (cameras == Cameras::Moving) frameViews(scene);
+    frameViews(scene, cameras == Cameras::Still);
+    std::vector<render::FrameView> views;
+    for (const std::vector<render::FrameView>& pane : paneViews)
+      views.insert(views.end(), pane.begin(), pane.end());
     // As export: frame i is submitted before frame i - 1 is read back.
     if (renderer.inFlight() == render::OffscreenRenderer::kInFlight && !collect())
       return std::nullopt;
-    if (auto submitted = renderer.submit({&scene, 1}, layout, views, kWidth, kHeight); !submitted) {
+    if (auto submitted = renderer.submit({&scene, 1}, views, kWidth, kHeight); !submitted) {
       std::cerr << "twh: " << submitted.error().text() << "\n";
       return std::nullopt;
     }
