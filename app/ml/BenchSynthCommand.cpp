@@ -10,8 +10,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <iostream>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 namespace twh::cli {
 
@@ -111,6 +117,106 @@ void benchRetargeting(const BenchTake& take, Preset preset) {
               own, retargeted, retargeted / own);
 }
 
+/// What one pass measures of an architecture.
+struct ModelSpeed {
+  Architecture architecture;
+  double synthRealTime = 0;        ///< times faster than real time
+  double trainFramesPerSecond = 0; ///< 0 without training steps
+};
+
+struct PassOptions {
+  Preset preset;
+  int trainSteps = 2;
+  bool exact = false;
+};
+
+/// Each architecture's synthesis of the take, then `trainSteps` timed training steps after
+/// one warm-up step, a line each.
+std::vector<ModelSpeed> benchPass(const BenchTake& take, const PassOptions& options) {
+  std::vector<ModelSpeed> speeds;
+  const double seconds = double(take.frames) / kModelFps;
+  for (Architecture arch : {Architecture::Tcn, Architecture::Lstm, Architecture::Vrnn}) {
+    const ModelSpec spec = makeModelSpec(arch, options.preset, take.inputDim, take.outputDim);
+    auto model = createFingerModel(spec, 1);
+    model->setExactRecurrence(options.exact);
+    model->synthesize({take.inputs.data(), 20 * take.inputDim}, 20, 1); // warm-up
+    const auto start = std::chrono::steady_clock::now();
+    model->synthesize(take.inputs, take.frames, 1);
+    ModelSpeed speed{arch, seconds / secondsSince(start), 0.0};
+    std::printf("%-5s %-6s %10zu parameters  synth %8.1fx real time", architectureName(arch),
+                presetName(options.preset), model->parameterCount(), speed.synthRealTime);
+    if (options.trainSteps > 0) {
+      const TrainBatch batch = trainBatch(take, *model);
+      model->trainStep(batch, 1.0);
+      const auto trainStart = std::chrono::steady_clock::now();
+      for (int s = 0; s < options.trainSteps; ++s)
+        model->trainStep(batch, 1.0);
+      const double perStep = secondsSince(trainStart) / options.trainSteps;
+      speed.trainFramesPerSecond = double(batch.batch * batch.steps) / perStep;
+      std::printf("  train %.3f s/step (%zu x %zu frames): %.0f frames/s", perStep, batch.batch,
+                  batch.steps, speed.trainFramesPerSecond);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+    speeds.push_back(speed);
+  }
+  return speeds;
+}
+
+/// Busy processes beside the pass, as the measurements had them: `yes > /dev/null`,
+/// one per compute thread, until the object goes (they are killed, and die with this
+/// process if it is killed first). A child that cannot run `yes` spins instead.
+class BusyProcesses {
+public:
+  explicit BusyProcesses(int count) {
+    for (int i = 0; i < count; ++i) {
+      const pid_t child = fork();
+      if (child == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        const int null = open("/dev/null", O_WRONLY);
+        if (null >= 0) dup2(null, STDOUT_FILENO);
+        execlp("yes", "yes", static_cast<char*>(nullptr));
+        volatile unsigned long spin = 0;
+        for (;;)
+          spin = spin + 1;
+      }
+      if (child > 0) children_.push_back(child);
+    }
+    // Let the scheduler spread them before anything is timed.
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  ~BusyProcesses() {
+    for (pid_t child : children_) {
+      kill(child, SIGKILL);
+      waitpid(child, nullptr, 0);
+    }
+  }
+  BusyProcesses(const BusyProcesses&) = delete;
+  BusyProcesses& operator=(const BusyProcesses&) = delete;
+
+private:
+  std::vector<pid_t> children_;
+};
+
+/// Per architecture, the idle and loaded speeds and their ratio; last, the worst ratio.
+void printFairness(const std::vector<ModelSpeed>& idle, const std::vector<ModelSpeed>& loaded) {
+  double worst = 1e30;
+  for (std::size_t i = 0; i < idle.size(); ++i) {
+    const double synth = loaded[i].synthRealTime / idle[i].synthRealTime;
+    worst = std::min(worst, synth);
+    std::printf("%-5s synth %.1fx idle, %.1fx loaded: %.2f", architectureName(idle[i].architecture),
+                idle[i].synthRealTime, loaded[i].synthRealTime, synth);
+    if (idle[i].trainFramesPerSecond > 0) {
+      const double train = loaded[i].trainFramesPerSecond / idle[i].trainFramesPerSecond;
+      worst = std::min(worst, train);
+      std::printf("; train %.0f frames/s idle, %.0f loaded: %.2f", idle[i].trainFramesPerSecond,
+                  loaded[i].trainFramesPerSecond, train);
+    }
+    std::printf("\n");
+  }
+  std::printf("synth fairness (worst ratio): %.2f\n", worst);
+}
+
 } // namespace
 
 int runBenchSynth(const std::vector<std::string>& args) {
@@ -123,12 +229,17 @@ int runBenchSynth(const std::vector<std::string>& args) {
       "measured in the same run; then training throughput in frames per second (one warm-up\n"
       "step, then --train-steps timed Adam steps on one batch of the take's windows); last,\n"
       "the whole synthesis path of the TCN on the take's own skeleton against the same\n"
-      "skeleton under other names, which is retargeted to the model's.",
+      "skeleton under other names, which is retargeted to the model's. With --contention,\n"
+      "the models' pass runs again beside `yes > /dev/null` processes (one per thread) that it\n"
+      "starts and stops itself, and each speed is given idle and loaded with their ratio; the last "
+      "line\n"
+      "is then `synth fairness (worst ratio): X`.",
       {{"seconds", "S", "take length, 20 to 7200 (default 600)"},
        {"preset", "P", "paper (default) or small"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
        {"train-steps", "N", "timed training steps per model, 0 to 100 (default 2)"},
-       {"exact", "", "LSTM and VRNN run frame after frame (see twh synth --help)"}});
+       {"exact", "", "LSTM and VRNN run frame after frame (see twh synth --help)"},
+       {"contention", "", "then again beside as many busy processes as threads, with the ratios"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   std::string error;
@@ -153,33 +264,23 @@ int runBenchSynth(const std::vector<std::string>& args) {
   std::printf("demo take: %.0f s, %zu frames at 10 fps (generated and featurised in %.1f s)\n",
               seconds, take->frames, secondsSince(prepareStart));
   std::fflush(stdout);
+  const PassOptions pass{*preset, int(trainSteps), cmd.has("exact")};
+  const std::vector<ModelSpeed> idle = benchPass(*take, pass);
   double slowest = 1e30;
-  for (Architecture arch : {Architecture::Tcn, Architecture::Lstm, Architecture::Vrnn}) {
-    const ModelSpec spec = makeModelSpec(arch, *preset, take->inputDim, take->outputDim);
-    auto model = createFingerModel(spec, 1);
-    model->setExactRecurrence(cmd.has("exact"));
-    model->synthesize({take->inputs.data(), 20 * take->inputDim}, 20, 1); // warm-up
-    const auto start = std::chrono::steady_clock::now();
-    model->synthesize(take->inputs, take->frames, 1);
-    const double ratio = seconds / secondsSince(start);
-    slowest = std::min(slowest, ratio);
-    std::printf("%-5s %-6s %10zu parameters  synth %8.1fx real time", architectureName(arch),
-                presetName(*preset), model->parameterCount(), ratio);
-    if (trainSteps > 0) {
-      const TrainBatch batch = trainBatch(*take, *model);
-      model->trainStep(batch, 1.0);
-      const auto trainStart = std::chrono::steady_clock::now();
-      for (int s = 0; s < int(trainSteps); ++s)
-        model->trainStep(batch, 1.0);
-      const double perStep = secondsSince(trainStart) / trainSteps;
-      std::printf("  train %.3f s/step (%zu x %zu frames): %.0f frames/s", perStep, batch.batch,
-                  batch.steps, double(batch.batch * batch.steps) / perStep);
-    }
-    std::printf("\n");
-    std::fflush(stdout);
-  }
+  for (const ModelSpeed& speed : idle)
+    slowest = std::min(slowest, speed.synthRealTime);
   std::printf("synth x realtime (slowest model): %.1f\n", slowest);
   benchRetargeting(*take, *preset);
+  if (cmd.has("contention")) {
+    std::printf("with %d busy processes (yes > /dev/null) beside it:\n", threads);
+    std::fflush(stdout);
+    std::vector<ModelSpeed> loaded;
+    {
+      const BusyProcesses busy(threads);
+      loaded = benchPass(*take, pass);
+    }
+    printFairness(idle, loaded);
+  }
   return 0;
 }
 

@@ -48,16 +48,22 @@ public:
     const torch::Tensor encoded = net_->encode(takeTensor(inputs, frames));
     if (exactRecurrence()) return toVector(net_->decode(net_->recur(encoded)));
     const Segments segments = segmentsOf(std::int64_t(frames), spec().trainSteps);
-    const torch::Tensor h =
-        segments.join(net_->recur(segments.split(encoded)), std::int64_t(frames));
-    return toVector(net_->decode(h));
+    const torch::Tensor split = segments.split(encoded);
+    const torch::Tensor recurred =
+        catRowParts(split.size(0), [&](std::int64_t first, std::int64_t count) {
+          return net_->recur(split.narrow(0, first, count));
+        });
+    return toVector(net_->decode(segments.join(recurred, std::int64_t(frames))));
   }
 
 protected:
   torch::nn::Module& module() override { return *net_; }
 
+  // Each of a window's frames is a step of small operations, forward and backward.
+  bool trainsInRowParts() const override { return true; }
+
   std::array<torch::Tensor, 2> losses(const torch::Tensor& inputs, const torch::Tensor& targets,
-                                      bool) override {
+                                      const torch::Tensor&) override {
     return {torch::mse_loss(net_->forward(inputs), targets), torch::zeros({})};
   }
 

@@ -167,7 +167,7 @@ protected:
   torch::nn::Module& module() override { return *net_; }
 
   std::array<torch::Tensor, 2> losses(const torch::Tensor& inputs, const torch::Tensor& targets,
-                                      bool) override {
+                                      const torch::Tensor&) override {
     const torch::Tensor y = net_->forward(inputs.transpose(1, 2)).transpose(1, 2);
     torch::Tensor loss = torch::mse_loss(y, targets);
     if (fingertips_) loss = loss + fingertips_->weight() * fingertips_->loss(y, targets);

@@ -1,9 +1,13 @@
 #include "core/models/TorchModel.h"
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <dlfcn.h>
+#include <exception>
+#include <thread>
 
 namespace twh {
 
@@ -74,12 +78,19 @@ TrainLoss TorchFingerModel::run(const TrainBatch& batch, double klWeight, bool t
   module().train(training);
   std::optional<torch::NoGradGuard> noGrad;
   if (!training) noGrad.emplace();
-  auto [mse, kl] = losses(inputs, targets, training);
-  torch::Tensor total = mse + klWeight * kl;
+  const torch::Tensor noise = batchNoise(b, inputs.size(1), training);
+  if (training) adam().zero_grad();
+  torch::Tensor total, mse, kl;
+  if (training && trainsInRowParts()) {
+    std::tie(total, mse, kl) =
+        std::tuple_cat(lossesInParts(inputs, targets, noise, klWeight, batch.lossWeight));
+  } else {
+    std::tie(mse, kl) = std::tuple_cat(losses(inputs, targets, noise));
+    total = mse + klWeight * kl;
+    if (training) (batch.lossWeight == 1.0 ? total : total * batch.lossWeight).backward();
+  }
   TrainLoss loss{total.item<double>(), mse.item<double>(), kl.item<double>()};
   if (training) {
-    adam().zero_grad();
-    (batch.lossWeight == 1.0 ? total : total * batch.lossWeight).backward();
     if (gradientHook()) {
       std::vector<ParameterView> gradients;
       for (auto& item : module().named_parameters(true)) {
@@ -95,6 +106,53 @@ TrainLoss TorchFingerModel::run(const TrainBatch& batch, double klWeight, bool t
     adam().step();
   }
   return loss;
+}
+
+std::array<torch::Tensor, 3> TorchFingerModel::lossesInParts(const torch::Tensor& inputs,
+                                                             const torch::Tensor& targets,
+                                                             const torch::Tensor& noise,
+                                                             double klWeight, double lossWeight) {
+  const std::int64_t rows = inputs.size(0);
+  const std::vector<torch::Tensor> params = module().parameters();
+  struct Part {
+    torch::Tensor total, mse, kl;
+    std::vector<torch::Tensor> gradients;
+  };
+  std::vector<Part> parts(std::size_t(std::max<std::int64_t>(rows, 1)));
+  const std::int64_t count =
+      inRowParts(rows, [&](std::int64_t index, std::int64_t first, std::int64_t n) {
+        // Each part's losses are means over its rows: weighted by its share, they sum to the
+        // batch's.
+        const double share = double(n) / double(rows);
+        auto [mse, kl] = losses(inputs.narrow(0, first, n), targets.narrow(0, first, n),
+                                noise.defined() ? noise.narrow(0, first, n) : noise);
+        Part& part = parts[std::size_t(index)];
+        part.mse = mse.detach() * share;
+        part.kl = kl.detach() * share;
+        const torch::Tensor total = (mse + klWeight * kl) * (share * lossWeight);
+        part.total = (mse.detach() + klWeight * kl.detach()) * share;
+        part.gradients = torch::autograd::grad({total}, params, {}, false, false, true);
+      });
+  parts.resize(std::size_t(count));
+  Part sum = std::move(parts.front());
+  for (std::size_t p = 1; p < parts.size(); ++p) {
+    sum.total = sum.total + parts[p].total;
+    sum.mse = sum.mse + parts[p].mse;
+    sum.kl = sum.kl + parts[p].kl;
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if (parts[p].gradients[i].defined())
+        sum.gradients[i] = sum.gradients[i].defined() ? sum.gradients[i] + parts[p].gradients[i]
+                                                      : parts[p].gradients[i];
+  }
+  // Adam's zero_grad detaches the gradients in place, which a view refuses.
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (const torch::Tensor& gradient = sum.gradients[i]; gradient.defined())
+      params[i].mutable_grad() = gradient.is_view() ? gradient.clone() : gradient;
+  return {sum.total, sum.mse, sum.kl};
+}
+
+torch::Tensor TorchFingerModel::batchNoise(std::int64_t, std::int64_t, bool) {
+  return {};
 }
 
 torch::optim::Adam& TorchFingerModel::adam() {
@@ -171,12 +229,73 @@ TrainLoss TorchFingerModel::evaluate(const TrainBatch& batch, double klWeight) {
   return run(batch, klWeight, false);
 }
 
-void setComputeThreads(int threads) {
-  torch::set_num_threads(std::max(1, threads));
-  // OpenBLAS starts its own threads, which torch::set_num_threads does not control.
+namespace {
+
+/// The count of the last setComputeThreads (libtorch's own count drops to 1 while parts run).
+std::atomic<int> computeThreads{1};
+
+/// OpenBLAS starts its own threads, which torch::set_num_threads does not control.
+void setBlasThreads(int threads) {
   using SetThreads = void (*)(int);
   if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-    set(std::max(1, threads));
+    set(threads);
+}
+
+} // namespace
+
+void setComputeThreads(int threads) {
+  threads = std::max(1, threads);
+  computeThreads = threads;
+  torch::set_num_threads(threads);
+  setBlasThreads(threads);
+}
+
+std::int64_t inRowParts(std::int64_t rows,
+                        const std::function<void(std::int64_t, std::int64_t, std::int64_t)>& part) {
+  const std::int64_t parts = std::min<std::int64_t>(computeThreads, rows);
+  if (parts <= 1) {
+    part(0, 0, rows);
+    return 1;
+  }
+  const bool inference = c10::InferenceMode::is_enabled();
+  const bool grad = torch::GradMode::is_enabled();
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(parts));
+  const auto runPart = [&](std::int64_t index) {
+    try {
+      // Thread-local in libtorch: each part's thread sets them for itself.
+      c10::InferenceMode inferenceGuard(inference);
+      torch::AutoGradMode gradGuard(grad);
+      torch::set_num_threads(1);
+      const std::int64_t first = rows * index / parts, last = rows * (index + 1) / parts;
+      part(index, first, last - first);
+    } catch (...) {
+      failures[std::size_t(index)] = std::current_exception();
+    }
+  };
+  // OpenBLAS's thread count is the process's: one while the parts run, each part then
+  // multiplying on its own thread.
+  setBlasThreads(1);
+  std::vector<std::thread> workers;
+  for (std::int64_t index = 1; index < parts; ++index)
+    workers.emplace_back(runPart, index);
+  runPart(0);
+  for (std::thread& worker : workers)
+    worker.join();
+  setComputeThreads(computeThreads);
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  return parts;
+}
+
+torch::Tensor catRowParts(std::int64_t rows,
+                          const std::function<torch::Tensor(std::int64_t, std::int64_t)>& part) {
+  std::vector<torch::Tensor> results(std::size_t(std::max<std::int64_t>(computeThreads, 1)));
+  const std::int64_t parts =
+      inRowParts(rows, [&](std::int64_t index, std::int64_t first, std::int64_t count) {
+        results[std::size_t(index)] = part(first, count);
+      });
+  results.resize(std::size_t(parts));
+  return parts == 1 ? results.front() : torch::cat(results, 0);
 }
 
 double measureMatmulGflops(int n, int repeats) {

@@ -2,6 +2,7 @@
 
 #include "core/models/FingerModel.h"
 
+#include <functional>
 #include <memory>
 #include <torch/torch.h>
 
@@ -32,6 +33,23 @@ struct Segments {
 /// for 8 is one segment.
 Segments segmentsOf(std::int64_t frames, std::int64_t trainSteps);
 
+/// Runs `part(index, first, count)` over rows [0, rows) split into one contiguous part per
+/// compute thread (setComputeThreads), each part on a thread of its own whose torch and BLAS
+/// operations are single-threaded; returns the number of parts. Recurrent models take
+/// thousands of small steps: with every operation split over the threads, each step waits
+/// for the slowest of them, so a thread the kernel deschedules (another process on the
+/// core) stalls every step. Parts share no step: a descheduled part only delays its own
+/// rows. The calling thread's inference and grad modes carry over to the parts; an
+/// exception in a part is rethrown once all have ended. One part (one thread, or fewer
+/// rows than threads) runs on the calling thread as it is.
+std::int64_t inRowParts(
+    std::int64_t rows,
+    const std::function<void(std::int64_t index, std::int64_t first, std::int64_t count)>& part);
+/// inRowParts with a tensor from each part, concatenated along dimension 0.
+torch::Tensor
+catRowParts(std::int64_t rows,
+            const std::function<torch::Tensor(std::int64_t first, std::int64_t count)>& part);
+
 /// A FingerModel backed by a torch::nn::Module. Subclasses build the module in their
 /// constructor (after seeding torch) and define the loss of a batch.
 class TorchFingerModel : public FingerModel {
@@ -48,9 +66,16 @@ protected:
   /// The module holding every parameter.
   virtual torch::nn::Module& module() = 0;
   /// Losses of a batch: inputs batch x (history + steps) x inputDim, targets batch x steps
-  /// x outputDim. `training` selects random posterior samples (VRNN) over fixed ones.
-  virtual std::array<torch::Tensor, 2> losses(const torch::Tensor& inputs,
-                                              const torch::Tensor& targets, bool training) = 0;
+  /// x outputDim, `noise` the batch's rows of batchNoise.
+  virtual std::array<torch::Tensor, 2>
+  losses(const torch::Tensor& inputs, const torch::Tensor& targets, const torch::Tensor& noise) = 0;
+  /// The random draws of a batch (batch x frames x d), made before it is cut into parts so
+  /// that a step draws the same numbers however it runs; `training` false gives fixed ones.
+  /// Undefined (the default) for a model that draws none.
+  virtual torch::Tensor batchNoise(std::int64_t batch, std::int64_t frames, bool training);
+  /// Whether a training step runs its rows in parts (inRowParts), each part's gradients
+  /// summed: for a model whose step is many small operations (VRNN).
+  virtual bool trainsInRowParts() const { return false; }
 
   /// Inputs of synthesize() as a 1 x frames x inputDim tensor (no copy).
   torch::Tensor takeTensor(std::span<const float> inputs, std::size_t frames) const;
@@ -59,6 +84,12 @@ protected:
 
 private:
   TrainLoss run(const TrainBatch& batch, double klWeight, bool training);
+  /// The losses of a training batch with each part's gradients, summed, in the parameters'
+  /// grad (total = sum of the parts' losses weighted by their share of the rows).
+  std::array<torch::Tensor, 3> lossesInParts(const torch::Tensor& inputs,
+                                             const torch::Tensor& targets,
+                                             const torch::Tensor& noise, double klWeight,
+                                             double lossWeight);
   torch::optim::Adam& adam();
   std::unique_ptr<torch::optim::Adam> adam_;
 };

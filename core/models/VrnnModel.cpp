@@ -176,8 +176,12 @@ public:
     if (exactRecurrence()) return toVector(net_->run(x, torch::Tensor(), eps).outputs);
     // Each frame keeps in its segment the noise it has in the sequential order.
     const Segments segments = segmentsOf(std::int64_t(frames), spec().trainSteps);
-    const torch::Tensor outputs =
-        net_->run(segments.split(x), torch::Tensor(), segments.split(eps)).outputs;
+    const torch::Tensor xs = segments.split(x), noise = segments.split(eps);
+    const torch::Tensor outputs = catRowParts(xs.size(0), [&](std::int64_t first,
+                                                              std::int64_t count) {
+      return net_->run(xs.narrow(0, first, count), torch::Tensor(), noise.narrow(0, first, count))
+          .outputs;
+    });
     return toVector(segments.join(outputs, std::int64_t(frames)));
   }
 
@@ -185,15 +189,20 @@ protected:
   torch::nn::Module& module() override { return *net_; }
 
   std::array<torch::Tensor, 2> losses(const torch::Tensor& inputs, const torch::Tensor& targets,
-                                      bool training) override {
-    // Evaluation uses the posterior mean, so validation losses are deterministic.
-    const torch::Tensor eps = training
-                                  ? torch::randn({inputs.size(0), inputs.size(1), net_->latent})
-                                  : torch::zeros({inputs.size(0), inputs.size(1), net_->latent});
+                                      const torch::Tensor& eps) override {
     const auto sequence = net_->run(inputs, targets, eps);
     return {torch::mse_loss(sequence.outputs, targets),
             sequence.klPerFrame.mean() / double(spec().outputDim)};
   }
+
+  torch::Tensor batchNoise(std::int64_t batch, std::int64_t frames, bool training) override {
+    // Evaluation uses the posterior mean, so validation losses are deterministic.
+    return training ? torch::randn({batch, frames, net_->latent})
+                    : torch::zeros({batch, frames, net_->latent});
+  }
+
+  // A step is a few hundred small operations per frame.
+  bool trainsInRowParts() const override { return true; }
 
 private:
   VrnnNet net_;
