@@ -128,6 +128,7 @@ struct PassOptions {
   Preset preset;
   int trainSteps = 2;
   bool exact = false;
+  double matmulGflops = 0; ///< the machine's rate, for the TCN's utilisation
 };
 
 /// Each architecture's synthesis of the take, then `trainSteps` timed training steps after
@@ -145,6 +146,13 @@ std::vector<ModelSpeed> benchPass(const BenchTake& take, const PassOptions& opti
     ModelSpeed speed{arch, seconds / secondsSince(start), 0.0};
     std::printf("%-5s %-6s %10zu parameters  synth %8.1fx real time", architectureName(arch),
                 presetName(options.preset), model->parameterCount(), speed.synthRealTime);
+    if (arch == Architecture::Tcn && options.matmulGflops > 0) {
+      // A convolution uses each weight once per output frame: a multiply and an add.
+      const double useful = 2.0 * double(model->parameterCount()) * double(take.frames) *
+                            speed.synthRealTime / seconds / 1e9;
+      std::printf(" (%.0f useful GFLOP/s, %.0f%% of the matmul rate)", useful,
+                  100.0 * useful / options.matmulGflops);
+    }
     if (options.trainSteps > 0) {
       const TrainBatch batch = trainBatch(take, *model);
       model->trainStep(batch, 1.0);
@@ -256,7 +264,7 @@ int runBenchSynth(const std::vector<std::string>& args) {
   const auto preset = parsePreset(cmd.value("preset").value_or("paper"));
   if (!preset) return failUsage("--preset must be paper or small");
   const int threads = configureThreads(int(threadsWanted));
-  const double gflops = measureMatmulGflops(2000, 3);
+  const double gflops = measureMatmulGflops(2000, 5);
   std::printf("threads %d, matmul 2000^3: %.1f GFLOP/s\n", threads, gflops);
   const auto prepareStart = std::chrono::steady_clock::now();
   const auto take = benchTake(seconds);
@@ -264,7 +272,7 @@ int runBenchSynth(const std::vector<std::string>& args) {
   std::printf("demo take: %.0f s, %zu frames at 10 fps (generated and featurised in %.1f s)\n",
               seconds, take->frames, secondsSince(prepareStart));
   std::fflush(stdout);
-  const PassOptions pass{*preset, int(trainSteps), cmd.has("exact")};
+  const PassOptions pass{*preset, int(trainSteps), cmd.has("exact"), gflops};
   const std::vector<ModelSpeed> idle = benchPass(*take, pass);
   double slowest = 1e30;
   for (const ModelSpeed& speed : idle)

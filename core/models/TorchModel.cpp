@@ -302,6 +302,11 @@ double measureMatmulGflops(int n, int repeats) {
   c10::InferenceMode guard;
   const torch::Tensor a = torch::rand({n, n}), b = torch::rand({n, n});
   torch::Tensor c = torch::mm(a, b);
+  // Half a second of products first: OpenBLAS's threads and the cores' clocks take that
+  // long to come up to speed (best of 3 cold products read 35% low).
+  const auto warmUp = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - warmUp < std::chrono::milliseconds(500))
+    c = torch::mm(a, b);
   double best = 0.0;
   for (int r = 0; r < repeats; ++r) {
     const auto start = std::chrono::steady_clock::now();
