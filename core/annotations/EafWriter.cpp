@@ -137,7 +137,8 @@ struct TierTypes {
 
 TierTypes tierTypes(const AnnotationDocument& document) {
   TierTypes types;
-  std::set<std::string> cvIds;
+  // A vocabulary's id is also its type's id: never one of the fixed types'.
+  std::set<std::string> cvIds{kPlainType, kNoteType};
   for (const Tier& tier : document.tiers()) {
     if (!tier.vocabulary) {
       types.ofTier.push_back(kPlainType);

@@ -125,6 +125,44 @@ TEST_CASE(
     CHECK(timesMs[i] - timesMs[i - 1] == 10);
 }
 
+TEST_CASE("vocabularies named like the export's own linguistic types keep every type id "
+          "unique") {
+  test::TempDir dir;
+  AnnotationDocument document;
+  REQUIRE(document.addTier(Tier{"plain", "", std::nullopt, {{0, 100, "a", "a note"}}}));
+  REQUIRE(document.addTier(
+      Tier{"first", "", Vocabulary{"default-lt", {"x", "y"}}, {{0, 100, "x", ""}}}));
+  REQUIRE(document.addTier(
+      Tier{"second", "", Vocabulary{"twh-note", {"p", "q"}}, {{200, 300, "q", "why q"}}}));
+  const fs::path eaf = dir / "ids.eaf";
+  REQUIRE(writeEaf(eaf, document, std::nullopt));
+  bool valid = false;
+  const std::string log = validateWithXmllint(eaf, valid);
+  INFO(log);
+  CHECK(valid);
+  const std::string text = test::readText(eaf);
+  for (const std::string id : {"default-lt", "twh-note"}) {
+    std::size_t count = 0;
+    for (std::size_t at = text.find("LINGUISTIC_TYPE_ID=\"" + id + "\""); at != std::string::npos;
+         at = text.find("LINGUISTIC_TYPE_ID=\"" + id + "\"", at + 1))
+      ++count;
+    CHECK(count == 1);
+  }
+  auto imported = readEaf(eaf);
+  REQUIRE(imported);
+  REQUIRE(imported->document.tiers().size() == 3);
+  // Each tier keeps its labels, notes and entries; a vocabulary that took a reserved name
+  // is numbered, as two different vocabularies of one name are.
+  CHECK(imported->document.tier(0) == document.tier(0));
+  CHECK(imported->document.tier(1).intervals == document.tier(1).intervals);
+  REQUIRE(imported->document.tier(1).vocabulary);
+  CHECK(imported->document.tier(1).vocabulary->name == "default-lt 2");
+  CHECK(imported->document.tier(1).vocabulary->entries == document.tier(1).vocabulary->entries);
+  CHECK(imported->document.tier(2).intervals == document.tier(2).intervals);
+  REQUIRE(imported->document.tier(2).vocabulary);
+  CHECK(imported->document.tier(2).vocabulary->name == "twh-note 2");
+}
+
 TEST_CASE("a missing WAV is refused and nothing is written") {
   test::TempDir dir;
   auto features = elanFeatureCsv(dir / "missing.wav"); // what writeEaf's callers call first
