@@ -20,7 +20,38 @@ double secondsOf(std::int64_t ms) {
   return double(ms) / 1000.0;
 }
 
+/// WCAG 2 relative luminance of an sRGB colour.
+double luminance(const QColor& c) {
+  const auto channel = [](double v) {
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * channel(c.redF()) + 0.7152 * channel(c.greenF()) + 0.0722 * channel(c.blueF());
+}
+
+constexpr double kLabelContrast = 4.5;
+
 } // namespace
+
+double contrastRatio(const QColor& a, const QColor& b) {
+  const double la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+IntervalColours intervalColours(std::size_t tierIndex, bool selected, bool labelled) {
+  const QColor tier = kTierColors[tierIndex % std::size(kTierColors)];
+  if (selected) {
+    // Dark text on a light fill: lighten the fill until the text reads.
+    QColor fill = tier.lighter(120);
+    while (contrastRatio(fill, kSelectedLabel) < kLabelContrast && fill.lightness() < 250)
+      fill = fill.lighter(108);
+    return {fill, Qt::white, kSelectedLabel};
+  }
+  // The timeline's light text on a dark fill: darken the fill until it reads.
+  QColor fill = tier.darker(labelled ? 130 : 180);
+  while (contrastRatio(fill, timelineColors::kText) < kLabelContrast && fill.lightness() > 5)
+    fill = fill.darker(108);
+  return {fill, tier.lighter(130), timelineColors::kText};
+}
 
 std::int64_t nearestFrameMs(double seconds, double fps) {
   const double frame = std::round(std::max(seconds, 0.0) * fps);
@@ -66,11 +97,12 @@ void AnnotationTrack::paint(QPainter& painter, const QRect& area,
     const double right = area.left() + scale.xOf(secondsOf(it->endMs));
     const QRectF box(left, area.top() + 3, std::max(1.0, right - left), area.height() - 6);
     const bool isSelected = selected && std::size_t(it - intervals.begin()) == *selected;
-    painter.setPen(isSelected ? QPen(Qt::white, 1.5) : QPen(color.lighter(130), 1.0));
-    painter.setBrush(isSelected ? color.lighter(120) : color.darker(it->label.empty() ? 180 : 130));
+    const IntervalColours colours = intervalColours(tier_, isSelected, !it->label.empty());
+    painter.setPen(QPen(colours.border, isSelected ? 1.5 : 1.0));
+    painter.setBrush(colours.fill);
     painter.drawRoundedRect(box, 3, 3);
     if (box.width() > 14) {
-      painter.setPen(isSelected ? kSelectedLabel : timelineColors::kText);
+      painter.setPen(colours.label);
       const QString label =
           it->label.empty() ? QStringLiteral("?") : QString::fromStdString(it->label);
       painter.drawText(

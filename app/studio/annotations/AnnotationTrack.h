@@ -3,6 +3,8 @@
 #include "app/studio/timeline/TimelineTrack.h"
 #include "core/annotations/Annotations.h"
 
+#include <QColor>
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -14,6 +16,17 @@ class AnnotationSession;
 /// Asks the user for an interval's label: a pick from the vocabulary when the tier has one,
 /// free text otherwise; nullopt when cancelled.
 using LabelPrompt = std::function<std::optional<std::string>(const Tier&, const Interval&)>;
+
+/// WCAG 2's contrast ratio of two colours, from 1 (the same) to 21 (black on white).
+double contrastRatio(const QColor& a, const QColor& b);
+
+/// How an interval of the tier at `tierIndex` is drawn: its fill, border and label colour.
+/// The label stands out from the fill by at least 4.5:1 (WCAG AA for text) whether the
+/// interval is selected, labelled or empty.
+struct IntervalColours {
+  QColor fill, border, label;
+};
+IntervalColours intervalColours(std::size_t tierIndex, bool selected, bool labelled);
 
 /// Milliseconds of the frame nearest `seconds` (none before 0) of a motion at `fps`: where
 /// every interval edge made in the studio lands, by mouse or by I and O.
