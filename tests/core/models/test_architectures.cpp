@@ -1,10 +1,10 @@
 #include "core/models/FingerModel.h"
+#include "tests/core/models/TestValues.h"
 #include "tests/core/models/TwhLayout.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 
 using namespace twh;
 using namespace twh::test;
@@ -12,12 +12,7 @@ using namespace twh::test;
 namespace {
 
 std::vector<float> randomInputs(std::size_t frames, std::uint32_t seed) {
-  std::mt19937 random(seed);
-  std::normal_distribution<float> normal;
-  std::vector<float> out(frames * 184);
-  for (float& v : out)
-    v = normal(random);
-  return out;
+  return normalValues(frames * kInputDim, seed);
 }
 
 std::size_t linear(std::size_t in, std::size_t out) {
@@ -107,17 +102,6 @@ TEST_CASE("the same seed gives the same model and the same VRNN samples") {
   CHECK(a->synthesize(inputs, 40, 1) != a->synthesize(inputs, 40, 2));
   CHECK(a->synthesize(inputs, 40, 1) != c->synthesize(inputs, 40, 1));
 }
-
-namespace {
-
-double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
-  double largest = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    largest = std::max(largest, double(std::fabs(a[i] - b[i])));
-  return largest;
-}
-
-} // namespace
 
 TEST_CASE("the VRNN samples a long take in segments as it does frame after frame") {
   // 600 frames of the small preset: 18 segments of 32 frames, each after a warm-up of 32

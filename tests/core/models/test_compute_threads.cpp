@@ -2,35 +2,18 @@
 // a thread of its own (TorchModel.h, inRowParts): the same numbers as on one thread, up to
 // the order of float sums.
 #include "core/models/FingerModel.h"
+#include "tests/core/models/TestValues.h"
 #include "tests/core/models/TwhLayout.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <random>
 #include <string>
 
 using namespace twh;
 using namespace twh::test;
 
 namespace {
-
-std::vector<float> randomValues(std::size_t count, std::uint32_t seed) {
-  std::mt19937 random(seed);
-  std::normal_distribution<float> normal;
-  std::vector<float> out(count);
-  for (float& v : out)
-    v = normal(random);
-  return out;
-}
-
-double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
-  REQUIRE(a.size() == b.size());
-  double largest = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    largest = std::max(largest, double(std::fabs(a[i] - b[i])));
-  return largest;
-}
 
 std::vector<float> allParameters(FingerModel& model) {
   std::vector<float> out;
@@ -51,7 +34,7 @@ TEST_CASE("recurrent synthesis on two threads gives the outputs of one thread") 
   const Architecture architecture = GENERATE(Architecture::Lstm, Architecture::Vrnn);
   INFO(architectureName(architecture));
   // 600 frames: a batch of 18 segments (small preset), 9 a thread.
-  const std::vector<float> inputs = randomValues(600 * kInputDim, 11);
+  const std::vector<float> inputs = normalValues(600 * kInputDim, 11);
   auto model = createFingerModel(twhModelSpec(architecture, Preset::Small), 5);
   std::vector<float> oneThread, twoThreads;
   {
@@ -67,6 +50,7 @@ TEST_CASE("recurrent synthesis on two threads gives the outputs of one thread") 
   for (float v : oneThread)
     scale = std::max(scale, double(std::fabs(v)));
   REQUIRE(scale > 0.01);
+  REQUIRE(oneThread.size() == twoThreads.size());
   CHECK(largestDifference(oneThread, twoThreads) < 1e-5 * scale);
 }
 
@@ -81,8 +65,8 @@ TEST_CASE("recurrent training steps on two threads give the losses and parameter
   batch.batch = 8;
   batch.steps = 16;
   batch.history = single->historyFrames();
-  batch.inputs = randomValues(batch.batch * (batch.history + batch.steps) * kInputDim, 1);
-  batch.targets = randomValues(batch.batch * batch.steps * kOutputDim, 2);
+  batch.inputs = normalValues(batch.batch * (batch.history + batch.steps) * kInputDim, 1);
+  batch.targets = normalValues(batch.batch * batch.steps * kOutputDim, 2);
   for (int step = 0; step < 3; ++step) {
     // The same draws of the VRNN's noise for both: libtorch's generator as it was before
     // the single-thread step, with the parted model's own Adam state.
@@ -104,6 +88,7 @@ TEST_CASE("recurrent training steps on two threads give the losses and parameter
     CHECK(two.kl == Approx(one.kl).epsilon(1e-4).margin(1e-9));
   }
   // Adam's steps are about 1e-3 each; float sums in another order move them by far less.
+  REQUIRE(allParameters(*single).size() == allParameters(*parted).size());
   CHECK(largestDifference(allParameters(*single), allParameters(*parted)) < 1e-5);
   CHECK(allParameters(*single) != allParameters(*createFingerModel(spec, 21)));
 }
