@@ -3,6 +3,7 @@
 #include "app/ml/MlCommands.h"
 #include "core/features/ExtractFeatures.h"
 #include "core/models/FingerModel.h"
+#include "core/models/Matmul.h"
 #include "core/models/Synthesize.h"
 #include "core/synthesis/FingerEncoding.h"
 #include "core/synthesis/Normalisation.h"
@@ -130,6 +131,7 @@ struct PassOptions {
   int trainSteps = 2;
   bool exact = false;
   double matmulGflops = 0; ///< the machine's rate, for the TCN's utilisation
+  double onednnGflops = 0; ///< oneDNN's rate, for the LSTM training's utilisation
 };
 
 /// Each architecture's synthesis of the take, then `trainSteps` timed training steps after
@@ -164,6 +166,14 @@ std::vector<ModelSpeed> benchPass(const BenchTake& take, const PassOptions& opti
       speed.trainFramesPerSecond = double(batch.batch * batch.steps) / perStep;
       std::printf("  train %.3f s/step (%zu x %zu frames): %.0f frames/s", perStep, batch.batch,
                   batch.steps, speed.trainFramesPerSecond);
+      if (arch == Architecture::Lstm && options.onednnGflops > 0) {
+        // Each weight multiplies once per frame forward and twice backward (the input's and
+        // the weight's gradients): 6 FLOPs per parameter and frame.
+        const double useful =
+            6.0 * double(model->parameterCount()) * speed.trainFramesPerSecond / 1e9;
+        std::printf(" (%.0f useful GFLOP/s, %.0f%% of oneDNN's matmul rate)", useful,
+                    100.0 * useful / options.onednnGflops);
+      }
     }
     std::printf("\n");
     std::fflush(stdout);
@@ -269,13 +279,16 @@ int runBenchSynth(const std::vector<std::string>& args) {
   const std::string kernels = blasCoreName();
   std::printf("threads %d, matmul 2000^3: %.1f GFLOP/s%s\n", threads, gflops,
               kernels.empty() ? "" : (", OpenBLAS kernels " + kernels).c_str());
+  const double onednnGflops = measureOnednnMatmulGflops(2000, 5);
+  std::printf("oneDNN matmul 2000^3 (the LSTM's training products): %.1f GFLOP/s, kernels %s\n",
+              onednnGflops, matmulKernels().c_str());
   const auto prepareStart = std::chrono::steady_clock::now();
   const auto take = benchTake(seconds);
   if (!take) return failUsage(take.error().text());
   std::printf("demo take: %.0f s, %zu frames at 10 fps (generated and featurised in %.1f s)\n",
               seconds, take->frames, secondsSince(prepareStart));
   std::fflush(stdout);
-  const PassOptions pass{*preset, int(trainSteps), cmd.has("exact"), gflops};
+  const PassOptions pass{*preset, int(trainSteps), cmd.has("exact"), gflops, onednnGflops};
   const std::vector<ModelSpeed> idle = benchPass(*take, pass);
   double slowest = 1e30;
   for (const ModelSpeed& speed : idle)

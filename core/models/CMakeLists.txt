@@ -3,6 +3,8 @@
 # file costs ~20 s and 1.25 GB to compile); everything else here, and every user of the module,
 # sees the torch-free FingerModel.h, EmbeddingNetwork.h and FingerEmbedding.h.
 find_package(Torch REQUIRED)
+# oneDNN's matmul for the training steps' products (Matmul.cpp, the only file including it).
+find_package(dnnl 2 REQUIRED CONFIG)
 # For twh-studio's About box, which must not include torch headers to know it.
 set(TWH_TORCH_VERSION "${Torch_VERSION}" CACHE INTERNAL "the libtorch version built against")
 
@@ -20,6 +22,7 @@ add_library(twh_models STATIC
   FingerEmbedding.cpp
   FingerModel.cpp
   FingertipTraining.cpp
+  Matmul.cpp
   ModelFile.cpp
   Synthesize.cpp
   Trainer.cpp
@@ -30,6 +33,6 @@ add_library(twh_models STATIC
   VrnnModel.cpp
 )
 target_include_directories(twh_models PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(twh_models PUBLIC twh_model_file twh_synthesis PRIVATE twh_io nlohmann_json::nlohmann_json torch ${CMAKE_DL_LIBS})
+target_link_libraries(twh_models PUBLIC twh_model_file twh_synthesis PRIVATE twh_io nlohmann_json::nlohmann_json torch DNNL::dnnl ${CMAKE_DL_LIBS})
 # c10d's Gloo process group (libtorch's, headers from libgloo-dev) for data-parallel training.
 set_source_files_properties(DataParallel.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)

@@ -1,6 +1,8 @@
 #include "core/models/Architectures.h"
 #include "core/models/TorchModel.h"
 
+#include <optional>
+
 namespace twh {
 
 namespace {
@@ -25,13 +27,17 @@ struct LstmRecurrence : torch::autograd::Function<LstmRecurrence> {
     const torch::Tensor cells = torch::empty({frames, batch, r});
     const torch::Tensor cellTanhs = torch::empty({frames, batch, r});
     const torch::Tensor hidden = torch::empty({batch, frames, r});
-    const torch::Tensor weightHhT = weightHh.t();
+    // Each frame adds h(t - 1) * weightHh^T to its input gates: 16 or 32 rows against the
+    // whole recurrent matrix, packed once here.
+    const torch::Tensor weights = weightHh.contiguous();
+    std::optional<PackedRightMatrix> recurrent;
+    if (frames > 1)
+      recurrent.emplace(matrixOf(weights).transposed(), batch, frames * r, 4 * r, true);
     for (std::int64_t t = 0; t < frames; ++t) {
       torch::Tensor g = gates[t];
-      if (t == 0)
-        g.copy_(inputGates.select(1, 0));
-      else
-        torch::addmm_out(g, inputGates.select(1, t), hidden.select(1, t - 1), weightHhT);
+      g.copy_(inputGates.select(1, t));
+      if (t > 0)
+        recurrent->multiply(hidden.select(1, t - 1).data_ptr<float>(), g.data_ptr<float>());
       g.narrow(1, 0, 2 * r).sigmoid_();
       g.narrow(1, 2 * r, r).tanh_();
       g.narrow(1, 3 * r, r).sigmoid_();
@@ -71,6 +77,9 @@ struct LstmRecurrence : torch::autograd::Function<LstmRecurrence> {
     float* dGates = gradGates.data_ptr<float>();
     const float* dLaterH = laterHidden.data_ptr<float>();
     float* dLaterC = laterCell.data_ptr<float>();
+    const torch::Tensor weights = weightHh.contiguous();
+    std::optional<PackedRightMatrix> recurrent;
+    if (frames > 1) recurrent.emplace(matrixOf(weights), batch, frames * 4 * r, r, false);
     for (std::int64_t t = frames - 1; t >= 0; --t) {
       for (std::int64_t b = 0; b < batch; ++b) {
         const float* gate = g + (t * batch + b) * 4 * r;
@@ -91,14 +100,16 @@ struct LstmRecurrence : torch::autograd::Function<LstmRecurrence> {
           dLaterC[b * r + j] = dc * f;
         }
       }
-      if (t > 0) torch::mm_out(laterHidden, gradGates.select(1, t), weightHh);
+      if (t > 0)
+        recurrent->multiply(gradGates.select(1, t).data_ptr<float>(),
+                            laterHidden.data_ptr<float>());
     }
     // Frame t's gates multiply the hidden state of frame t - 1 (zero before the first).
     const torch::Tensor previousHidden =
         torch::constant_pad_nd(hidden.narrow(1, 0, frames - 1), {0, 0, 1, 0});
-    const torch::Tensor gradWeightHh = gradGates.reshape({batch * frames, 4 * r})
-                                           .t()
-                                           .mm(previousHidden.reshape({batch * frames, r}));
+    const torch::Tensor gradWeightHh = torch::empty({4 * r, r});
+    multiply(matrixOf(gradGates.view({batch * frames, 4 * r})).transposed(),
+             matrixOf(previousHidden.view({batch * frames, r})), matrixOf(gradWeightHh));
     return {gradGates, gradWeightHh};
   }
 };
@@ -119,17 +130,19 @@ struct LstmNetImpl : torch::nn::Module {
     const torch::Tensor encoded = encode(x);
     const auto& p = lstm->named_parameters();
     const torch::Tensor inputGates =
-        torch::linear(encoded, p["weight_ih_l0"], p["bias_ih_l0"] + p["bias_hh_l0"]);
+        linear(encoded, p["weight_ih_l0"], p["bias_ih_l0"] + p["bias_hh_l0"]);
     return decode(LstmRecurrence::apply(inputGates, p["weight_hh_l0"]));
   }
 
   /// The per-frame stages around the recurrence: synthesis runs them on the take's frames
   /// once, and only the recurrence on overlapping segments.
   torch::Tensor encode(const torch::Tensor& x) {
-    return torch::relu(encoder2(torch::relu(encoder1(x))));
+    return torch::relu(linear(torch::relu(linear(x, encoder1)), encoder2));
   }
   torch::Tensor recur(const torch::Tensor& encoded) { return std::get<0>(lstm(encoded)); }
-  torch::Tensor decode(const torch::Tensor& h) { return out(torch::relu(decoder(h))); }
+  torch::Tensor decode(const torch::Tensor& h) {
+    return linear(torch::relu(linear(h, decoder)), out);
+  }
 
   torch::nn::Linear encoder1, encoder2;
   torch::nn::LSTM lstm;

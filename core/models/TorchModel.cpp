@@ -43,6 +43,54 @@ Segments segmentsOf(std::int64_t frames, std::int64_t trainSteps) {
   return s;
 }
 
+MatrixRef matrixOf(const torch::Tensor& t) {
+  return {t.data_ptr<float>(), t.size(0), t.size(1), t.stride(0), t.stride(1)};
+}
+
+namespace {
+
+/// torch::linear on rows (x: rows x in) with oneDNN products; the bias gradient is the sum
+/// of the output gradient's rows, and x's gradient is left out when x needs none (a network's
+/// input).
+struct OnednnLinear : torch::autograd::Function<OnednnLinear> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* context, const torch::Tensor& x,
+                               const torch::Tensor& weight, const torch::Tensor& bias) {
+    const torch::Tensor rows = x.contiguous(), w = weight.contiguous(), b = bias.contiguous();
+    const torch::Tensor out = torch::empty({rows.size(0), w.size(0)});
+    multiply(matrixOf(rows), matrixOf(w).transposed(), matrixOf(out), false, b.data_ptr<float>());
+    context->save_for_backward({rows, w});
+    return out;
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* context,
+                                                 torch::autograd::variable_list gradients) {
+    const torch::autograd::variable_list saved = context->get_saved_variables();
+    const torch::Tensor &rows = saved[0], &w = saved[1];
+    const torch::Tensor gradOut = gradients[0].contiguous();
+    torch::Tensor gradRows;
+    if (context->needs_input_grad(0)) {
+      gradRows = torch::empty_like(rows);
+      multiply(matrixOf(gradOut), matrixOf(w), matrixOf(gradRows));
+    }
+    const torch::Tensor gradWeight = torch::empty_like(w);
+    multiply(matrixOf(gradOut).transposed(), matrixOf(rows), matrixOf(gradWeight));
+    return {gradRows, gradWeight, gradOut.sum(0)};
+  }
+};
+
+} // namespace
+
+torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight,
+                     const torch::Tensor& bias) {
+  std::vector<std::int64_t> shape(x.sizes().begin(), x.sizes().end());
+  shape.back() = weight.size(0);
+  return OnednnLinear::apply(x.reshape({-1, x.size(-1)}), weight, bias).view(shape);
+}
+
+torch::Tensor linear(const torch::Tensor& x, const torch::nn::Linear& layer) {
+  return linear(x, layer->weight, layer->bias);
+}
+
 std::vector<ParameterView> TorchFingerModel::parameters() {
   std::vector<ParameterView> out;
   for (auto& item : module().named_parameters(true)) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/models/FingerModel.h"
+#include "core/models/Matmul.h"
 
 #include <functional>
 #include <memory>
@@ -49,6 +50,15 @@ std::int64_t inRowParts(
 torch::Tensor
 catRowParts(std::int64_t rows,
             const std::function<torch::Tensor(std::int64_t first, std::int64_t count)>& part);
+
+/// A 2-D float tensor as a MatrixRef (no copy; its strides kept).
+MatrixRef matrixOf(const torch::Tensor& t);
+
+/// torch::linear (x * weight^T + bias over x's last dimension) with its products by oneDNN
+/// (Matmul.h), forward and backward: the same arithmetic, at oneDNN's rate.
+torch::Tensor linear(const torch::Tensor& x, const torch::Tensor& weight,
+                     const torch::Tensor& bias);
+torch::Tensor linear(const torch::Tensor& x, const torch::nn::Linear& layer);
 
 /// A FingerModel backed by a torch::nn::Module. Subclasses build the module in their
 /// constructor (after seeding torch) and define the loss of a batch.

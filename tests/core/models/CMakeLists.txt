@@ -10,3 +10,5 @@ twh_add_test(test_checkpoint SOURCES test_checkpoint.cpp
   LIBS twh_models twh_takes nlohmann_json::nlohmann_json)
 # the model file format without libtorch (also in the sanitizer build)
 twh_add_test(test_model_file_format SOURCES test_model_file_format.cpp LIBS twh_model_file)
+# oneDNN's products against double-precision ones
+twh_add_test(test_matmul SOURCES test_matmul.cpp LIBS twh_models)
