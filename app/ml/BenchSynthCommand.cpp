@@ -25,6 +25,17 @@ namespace twh::cli {
 
 namespace {
 
+/// Synthesis runs of the take per model, of which the median counts: single runs of a second
+/// or two beside busy processes differ by up to a fifth.
+constexpr int kSynthRuns = 3;
+
+/// The middle value (the mean of the middle two of an even count); `values` not empty.
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t half = values.size() / 2;
+  return values.size() % 2 ? values[half] : 0.5 * (values[half - 1] + values[half]);
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -128,14 +139,14 @@ struct ModelSpeed {
 
 struct PassOptions {
   Preset preset;
-  int trainSteps = 2;
+  int trainSteps = 3;
   bool exact = false;
   double matmulGflops = 0; ///< the machine's rate, for the TCN's utilisation
   double onednnGflops = 0; ///< oneDNN's rate, for the LSTM training's utilisation
 };
 
-/// Each architecture's synthesis of the take, then `trainSteps` timed training steps after
-/// one warm-up step, a line each.
+/// Each architecture's synthesis of the take (the median of kSynthRuns), then the median of
+/// `trainSteps` timed training steps after one warm-up step, a line each.
 std::vector<ModelSpeed> benchPass(const BenchTake& take, const PassOptions& options) {
   std::vector<ModelSpeed> speeds;
   const double seconds = double(take.frames) / kModelFps;
@@ -144,9 +155,13 @@ std::vector<ModelSpeed> benchPass(const BenchTake& take, const PassOptions& opti
     auto model = createFingerModel(spec, 1);
     model->setExactRecurrence(options.exact);
     model->synthesize({take.inputs.data(), 20 * take.inputDim}, 20, 1); // warm-up
-    const auto start = std::chrono::steady_clock::now();
-    model->synthesize(take.inputs, take.frames, 1);
-    ModelSpeed speed{arch, seconds / secondsSince(start), 0.0};
+    std::vector<double> runs;
+    for (int run = 0; run < kSynthRuns; ++run) {
+      const auto start = std::chrono::steady_clock::now();
+      model->synthesize(take.inputs, take.frames, 1);
+      runs.push_back(secondsSince(start));
+    }
+    ModelSpeed speed{arch, seconds / median(runs), 0.0};
     std::printf("%-5s %-6s %10zu parameters  synth %8.1fx real time", architectureName(arch),
                 presetName(options.preset), model->parameterCount(), speed.synthRealTime);
     if (arch == Architecture::Tcn && options.matmulGflops > 0) {
@@ -159,10 +174,13 @@ std::vector<ModelSpeed> benchPass(const BenchTake& take, const PassOptions& opti
     if (options.trainSteps > 0) {
       const TrainBatch batch = trainBatch(take, *model);
       model->trainStep(batch, 1.0);
-      const auto trainStart = std::chrono::steady_clock::now();
-      for (int s = 0; s < options.trainSteps; ++s)
+      std::vector<double> steps;
+      for (int s = 0; s < options.trainSteps; ++s) {
+        const auto trainStart = std::chrono::steady_clock::now();
         model->trainStep(batch, 1.0);
-      const double perStep = secondsSince(trainStart) / options.trainSteps;
+        steps.push_back(secondsSince(trainStart));
+      }
+      const double perStep = median(steps);
       speed.trainFramesPerSecond = double(batch.batch * batch.steps) / perStep;
       std::printf("  train %.3f s/step (%zu x %zu frames): %.0f frames/s", perStep, batch.batch,
                   batch.steps, speed.trainFramesPerSecond);
@@ -244,9 +262,10 @@ int runBenchSynth(const std::vector<std::string>& args) {
       "[--exact]",
       "Inference speed of each architecture on a generated demo take of S seconds (default\n"
       "600: the TWH skeleton at 90 fps and its voice, through the model pipeline to 6,000\n"
-      "frames at 10 fps), as times faster than real time, next to the matrix-multiply rate\n"
-      "measured in the same run; then training throughput in frames per second (one warm-up\n"
-      "step, then --train-steps timed Adam steps on one batch of the take's windows); last,\n"
+      "frames at 10 fps), as times faster than real time (the median of 3 runs), next to the\n"
+      "matrix-multiply rates of libtorch and oneDNN measured in the same run; then training\n"
+      "throughput in frames per second (one warm-up step, then the median of --train-steps\n"
+      "timed Adam steps on one batch of the take's windows); last,\n"
       "the whole synthesis path of the TCN on the take's own skeleton against the same\n"
       "skeleton under other names, which is retargeted to the model's. With --contention,\n"
       "the models' pass runs again beside `yes > /dev/null` processes (one per thread) that it\n"
@@ -256,13 +275,13 @@ int runBenchSynth(const std::vector<std::string>& args) {
       {{"seconds", "S", "take length, 20 to 7200 (default 600)"},
        {"preset", "P", "paper (default) or small"},
        {"threads", "N", "compute threads, 1 to 64 (default 2)"},
-       {"train-steps", "N", "timed training steps per model, 0 to 100 (default 2)"},
+       {"train-steps", "N", "timed training steps per model, 0 to 100 (default 3)"},
        {"exact", "", "LSTM and VRNN run frame after frame (see twh synth --help)"},
        {"contention", "", "then again beside as many busy processes as threads, with the ratios"}});
   if (auto error = cmd.parse(args)) return failUsage(*error);
   if (cmd.helpRequested()) return std::cout << cmd.helpText(), 0;
   std::string error;
-  double seconds = 600, trainSteps = 2, threadsWanted = 0;
+  double seconds = 600, trainSteps = 3, threadsWanted = 0;
   if (cmd.has("seconds") && !(seconds = cmd.number("seconds", 20, 7200, error).value_or(0)))
     return failUsage(error);
   if (cmd.has("threads") && !(threadsWanted = cmd.number("threads", 1, 64, error).value_or(0)))
