@@ -120,7 +120,7 @@ double measureOnednnMatmulGflops(int n, int repeats) {
   const MatrixRef left{a.data(), n, n, n, 1}, right{b.data(), n, n, n, 1},
       out{c.data(), n, n, n, 1};
   const auto warmUp = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - warmUp < std::chrono::milliseconds(500))
+  while (std::chrono::steady_clock::now() - warmUp < std::chrono::milliseconds(1500))
     multiply(left, right, out);
   double best = 0.0;
   for (int r = 0; r < repeats; ++r) {

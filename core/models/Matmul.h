@@ -52,8 +52,8 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// The best rate of `repeats` n x n products by multiply(), in GFLOP/s, after half a second
-/// of warm-up products (as measureMatmulGflops does for libtorch's mm).
+/// The best rate of `repeats` n x n products by multiply(), in GFLOP/s, after 1.5 s of
+/// warm-up products (as measureMatmulGflops does for libtorch's mm).
 double measureOnednnMatmulGflops(int n, int repeats);
 
 /// The kernels oneDNN runs a 2000 x 2000 product with, as it names them (e.g.

@@ -350,10 +350,11 @@ double measureMatmulGflops(int n, int repeats) {
   c10::InferenceMode guard;
   const torch::Tensor a = torch::rand({n, n}), b = torch::rand({n, n});
   torch::Tensor c = torch::mm(a, b);
-  // Half a second of products first: OpenBLAS's threads and the cores' clocks take that
-  // long to come up to speed (best of 3 cold products read 35% low).
+  // 1.5 s of products first: a new process's products come up to speed that slowly
+  // (OpenBLAS's threads, the cores' clocks, the pages of new buffers); after half a second
+  // 2000^3 still read 130 GFLOP/s where it then reads 195.
   const auto warmUp = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - warmUp < std::chrono::milliseconds(500))
+  while (std::chrono::steady_clock::now() - warmUp < std::chrono::milliseconds(1500))
     c = torch::mm(a, b);
   double best = 0.0;
   for (int r = 0; r < repeats; ++r) {
