@@ -1,14 +1,16 @@
 #!/usr/bin/python3
-"""Training throughput of the paper LSTM in Debian's Python PyTorch, the baseline of
-`twh bench synth`'s LSTM training line (issue #22).
+"""Training throughput of the paper LSTM and TCN in Debian's Python PyTorch, the baseline of
+`twh bench synth`'s training lines.
 
-The same network as core/models/LstmModel.cpp at the paper preset (Linear 184->800, ReLU,
-Linear 800->800, ReLU, one LSTM layer 800->600, Linear 600->800, ReLU, Linear 800->136), the
-same batch (32 windows of 64 frames), MSE loss and Adam (lr 1e-3); one warm-up step, then the
-best of --repeats timings of --steps steps. Run it with Debian's interpreter and the OpenMP
-passive wait policy, which is Python's best configuration on the 2-core machine:
+The same networks as core/models at the paper preset, the same batches, MSE loss and Adam
+(lr 1e-3): the LSTM of LstmModel.cpp (Linear 184->800, ReLU, Linear 800->800, ReLU, one LSTM
+layer 800->600, Linear 600->800, ReLU, Linear 800->136) on 32 windows of 64 frames; the TCN of
+TcnModel.cpp (Conv1d 184->2000 k=25, 2000->2000 k=2 dilation 25, k=2 dilation 50, 1x1, 1x1 to
+136, ReLU between) on 32 windows of 99 + 32 frames, 32 outputs each. One warm-up step, then
+the best of --repeats timings of --steps steps. Run it with Debian's interpreter and the
+OpenMP passive wait policy, which is Python's best configuration on the 2-core machine:
 
-    OMP_WAIT_POLICY=PASSIVE /usr/bin/python3 scripts/python-lstm-baseline.py --threads 2
+    OMP_WAIT_POLICY=PASSIVE /usr/bin/python3 scripts/python-lstm-baseline.py --threads 2 [--arch tcn]
 """
 
 import argparse
@@ -18,6 +20,7 @@ import torch
 
 INPUTS, HIDDEN, RECURRENT, OUTPUTS = 184, 800, 600, 136
 BATCH, FRAMES = 32, 64
+TCN_CHANNELS, TCN_HISTORY, TCN_STEPS = 2000, 99, 32
 
 
 class LstmNet(torch.nn.Module):
@@ -34,18 +37,38 @@ class LstmNet(torch.nn.Module):
         return self.out(torch.relu(self.decoder(self.lstm(encoded)[0])))
 
 
+class TcnNet(torch.nn.Module):
+    def __init__(self):
+        super().__init__()
+        c = TCN_CHANNELS
+        self.layers = torch.nn.ModuleList([
+            torch.nn.Conv1d(INPUTS, c, 25), torch.nn.Conv1d(c, c, 2, dilation=25),
+            torch.nn.Conv1d(c, c, 2, dilation=50), torch.nn.Conv1d(c, c, 1)])
+        self.out = torch.nn.Conv1d(c, OUTPUTS, 1)
+
+    def forward(self, x):
+        x = x.transpose(1, 2)
+        for layer in self.layers:
+            x = torch.relu(layer(x))
+        return self.out(x).transpose(1, 2)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--arch", choices=["lstm", "tcn"], default="lstm")
     parser.add_argument("--steps", type=int, default=4, help="timed steps per repeat")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(1)
-    net = LstmNet()
+    if args.arch == "lstm":
+        net, frames, steps = LstmNet(), FRAMES, FRAMES
+    else:
+        net, frames, steps = TcnNet(), TCN_HISTORY + TCN_STEPS, TCN_STEPS
     adam = torch.optim.Adam(net.parameters(), lr=1e-3)
-    inputs = torch.randn(BATCH, FRAMES, INPUTS)
-    targets = torch.randn(BATCH, FRAMES, OUTPUTS)
+    inputs = torch.randn(BATCH, frames, INPUTS)
+    targets = torch.randn(BATCH, steps, OUTPUTS)
 
     def step():
         adam.zero_grad()
@@ -60,8 +83,8 @@ def main():
         for _ in range(args.steps):
             step()
         best = min(best, (time.perf_counter() - start) / args.steps)
-    print(f"python torch {torch.__version__} lstm train {best:.3f} s/step "
-          f"({BATCH} x {FRAMES} frames): {BATCH * FRAMES / best:.0f} frames/s")
+    print(f"python torch {torch.__version__} {args.arch} train {best:.3f} s/step "
+          f"({BATCH} x {steps} frames): {BATCH * steps / best:.0f} frames/s")
 
 
 if __name__ == "__main__":
