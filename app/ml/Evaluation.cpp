@@ -306,9 +306,13 @@ private:
     auto audio = readAudio(*p.wav);
     if (!audio) return audio.error();
     const std::string file = p.wav->string();
-    auto own = modelRateFeatures(*audio, file);
-    if (!own) return own.error();
-    out.own = std::move(*own);
+    if (index < voices_.size() && voices_[index].size() > 0) { // the probe loaded it already
+      out.own = voices_[index];
+    } else {
+      auto own = modelRateFeatures(*audio, file);
+      if (!own) return own.error();
+      out.own = std::move(*own);
+    }
     if (!options_.audioProbe) return out;
     out.changed[kMismatched] = mismatchedVoice(index, *out.own);
     Audio changed = *audio;

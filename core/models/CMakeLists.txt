@@ -4,7 +4,10 @@
 # sees the torch-free FingerModel.h, EmbeddingNetwork.h and FingerEmbedding.h.
 find_package(Torch REQUIRED)
 # oneDNN's matmul for the training steps' products (Matmul.cpp, the only file including it).
-find_package(dnnl 2 REQUIRED CONFIG)
+# Found by hand: Debian's dnnl CMake package requires OpenCL (its GPU runtime), which the
+# CPU products do not use and libdnnl-dev only recommends.
+find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.hpp REQUIRED)
+find_library(DNNL_LIBRARY dnnl REQUIRED)
 # For twh-studio's About box, which must not include torch headers to know it.
 set(TWH_TORCH_VERSION "${Torch_VERSION}" CACHE INTERNAL "the libtorch version built against")
 
@@ -33,6 +36,7 @@ add_library(twh_models STATIC
   VrnnModel.cpp
 )
 target_include_directories(twh_models PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(twh_models PUBLIC twh_model_file twh_synthesis PRIVATE twh_io nlohmann_json::nlohmann_json torch DNNL::dnnl ${CMAKE_DL_LIBS})
+target_link_libraries(twh_models PUBLIC twh_model_file twh_synthesis PRIVATE twh_io nlohmann_json::nlohmann_json torch ${DNNL_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(twh_models PRIVATE ${DNNL_INCLUDE_DIR})
 # c10d's Gloo process group (libtorch's, headers from libgloo-dev) for data-parallel training.
 set_source_files_properties(DataParallel.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO)
