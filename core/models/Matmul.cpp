@@ -42,23 +42,17 @@ dnnl::primitive_attr accumulating(bool accumulate) {
   return attr;
 }
 
-void zero(const MatrixRef& out) {
-  for (std::int64_t i = 0; i < out.rows; ++i)
-    for (std::int64_t j = 0; j < out.columns; ++j)
-      out.data[i * out.rowStride + j * out.columnStride] = 0.0f;
-}
-
 } // namespace
 
 void multiply(const MatrixRef& a, const MatrixRef& b, const MatrixRef& out, bool accumulate,
               const float* bias) {
   if (out.rows == 0 || out.columns == 0) return;
   if (a.columns == 0) { // an empty sum: oneDNN refuses zero-sized inner dimensions
-    if (!accumulate) zero(out);
-    if (bias)
-      for (std::int64_t i = 0; i < out.rows; ++i)
-        for (std::int64_t j = 0; j < out.columns; ++j)
-          out.data[i * out.rowStride + j * out.columnStride] += bias[j];
+    for (std::int64_t i = 0; i < out.rows; ++i)
+      for (std::int64_t j = 0; j < out.columns; ++j) {
+        float& value = out.data[i * out.rowStride + j * out.columnStride];
+        value = (accumulate ? value : 0.0f) + (bias ? bias[j] : 0.0f);
+      }
     return;
   }
   const dnnl::engine& engine = cpuEngine();
